@@ -9,6 +9,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "ssmc/experiments/detail/cell_options.hpp"
 #include "ssmc/experiments/detail/episode_metrics.hpp"
 #include "ssmc/policies.hpp"
 #include "ssmc/reference_rates.hpp"
@@ -17,44 +18,18 @@
 #if SSMC_EXPERIMENTS_WITH_SOLVERS
 #include "ssmc/experiments/detail/offline_cell.hpp"
 #endif
+#if SSMC_EXPERIMENTS_WITH_DRL
+#include "ssmc/experiments/detail/drl_cell.hpp"
+#endif
 
 namespace ssmc::experiments {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
 template <class T>
 T option(const Cell& cell, const std::string& key, T fallback) {
-  const auto it = cell.options.find(key);
-  if (it == cell.options.end()) return fallback;
-  try {
-    return it->get<T>();
-  } catch (const nlohmann::json::exception&) {
-    throw std::invalid_argument(fmt::format("{}: solver '{}': option {} = {} has the wrong type",
-                                            cell.experiment, cell.solver, key, it->dump()));
-  }
+  detail::read_option(cell, key, fallback);
+  return fallback;
 }
-
-// Times each decision of the wrapped policy (appendix D: decision latency).
-class TimedPolicy : public Policy {
- public:
-  explicit TimedPolicy(std::unique_ptr<Policy> inner) : inner_(std::move(inner)) {}
-  std::string name() const override { return inner_->name(); }
-  void begin_episode(const env::SsmcEnv& env, std::uint64_t seed) override {
-    inner_->begin_episode(env, seed);
-  }
-  std::vector<double> act(const env::SsmcEnv& env) override {
-    const auto start = Clock::now();
-    auto action = inner_->act(env);
-    seconds_.push_back(std::chrono::duration<double>(Clock::now() - start).count());
-    return action;
-  }
-  const std::vector<double>& seconds() const { return seconds_; }
-
- private:
-  std::unique_ptr<Policy> inner_;
-  std::vector<double> seconds_;
-};
 
 CellResult run_policy_cell(const Cell& cell) {
   PolicyOptions po;
@@ -63,7 +38,8 @@ CellResult run_policy_cell(const Cell& cell) {
   po.grid_points_z = option(cell, "grid_points_z", po.grid_points_z);
   po.power_levels = option(cell, "power_levels", po.power_levels);
   env::SsmcEnv env(cell.scenario);
-  TimedPolicy policy(make_policy(cell.name, po));
+  const std::unique_ptr<Policy> inner = make_policy(cell.name, po);
+  detail::TimedPolicy policy(*inner);
   const EpisodeResult episode = run_episode(env, policy, cell.seed);
   const ReferenceRates reference = reference_rates(cell.scenario, cell.seed);
   CellResult result = detail::episode_result(episode, reference, cell);
@@ -118,14 +94,29 @@ std::vector<CellKind> make_registry() {
                    {},
                    {}});
 #endif
+  // AgentConfig fields that sweeps vary (solvers/drl/include/ssmc/drl/agent_config.hpp); any
+  // other field through the `agent` table of key = value overrides.
+  const std::vector<std::string> drl_options{"episodes",
+                                             "evaluation_every",
+                                             "evaluation_episodes",
+                                             "learning_rate",
+                                             "actor_learning_rate",
+                                             "critic_learning_rate",
+                                             "hidden_width",
+                                             "soft_update",
+                                             "weight",
+                                             "weight_conditioned",
+                                             "agent"};
+  const std::string drl_description =
+      "deep-RL agent trained on the environment of the grid point, then played on the cell's "
+      "seed";
+#if SSMC_EXPERIMENTS_WITH_DRL
   kinds.push_back(
-      {"drl",
-       "deep-RL agent trained on the environment, then evaluated",
-       {"episodes", "evaluation_every", "evaluation_episodes", "learning_rate",
-        "actor_learning_rate", "critic_learning_rate", "hidden_width", "soft_update"},
-       "not implemented yet: the cell kind over ssmc::drl::train is still to be written",
-       {},
-       {}});
+      {"drl", drl_description, drl_options, "", detail::drl_algorithm_names, detail::run_drl_cell});
+#else
+  kinds.push_back(
+      {"drl", drl_description, drl_options, "built without ssmc::drl (LibTorch)", {}, {}});
+#endif
   return kinds;
 }
 

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "ssmc/experiments/detail/cell_options.hpp"
 #include "ssmc/experiments/detail/episode_metrics.hpp"
 #include "ssmc/problem/ssmcmop.hpp"
 #include "ssmc/solvers/registry.hpp"
@@ -14,18 +15,6 @@
 
 namespace ssmc::experiments::detail {
 namespace {
-
-template <class T>
-void read(const Cell& cell, const std::string& key, T& target) {
-  const auto it = cell.options.find(key);
-  if (it == cell.options.end()) return;
-  try {
-    target = it->get<T>();
-  } catch (const nlohmann::json::exception&) {
-    throw std::invalid_argument(fmt::format("{}: solver '{}': option {} = {} has the wrong type",
-                                            cell.experiment, cell.solver, key, it->dump()));
-  }
-}
 
 // Index of the point nearest the ideal after min-max normalisation of the minimised objectives.
 std::size_t knee(const std::vector<solvers::SolvedPoint>& points) {
@@ -61,18 +50,18 @@ std::vector<std::string> offline_solver_names() {
 
 CellResult run_offline_cell(const Cell& cell) {
   solvers::SolverOptions options;
-  read(cell, "points", options.points);
-  read(cell, "budget_evaluations", options.budget_evaluations);
-  read(cell, "population", options.population);
-  read(cell, "archive_size", options.archive_size);
-  read(cell, "penalty_weight", options.penalty_weight);
-  read(cell, "max_evaluations_per_point", options.max_evaluations_per_point);
-  read(cell, "relative_tolerance", options.relative_tolerance);
-  read(cell, "feasibility_tolerance", options.feasibility_tolerance);
+  read_option(cell, "points", options.points);
+  read_option(cell, "budget_evaluations", options.budget_evaluations);
+  read_option(cell, "population", options.population);
+  read_option(cell, "archive_size", options.archive_size);
+  read_option(cell, "penalty_weight", options.penalty_weight);
+  read_option(cell, "max_evaluations_per_point", options.max_evaluations_per_point);
+  read_option(cell, "relative_tolerance", options.relative_tolerance);
+  read_option(cell, "feasibility_tolerance", options.feasibility_tolerance);
   options.seed = cell.seed;
   problem::Ssmcmop mop(cell.scenario, cell.seed);
   bool hover_start = true;
-  read(cell, "warm_start", hover_start);
+  read_option(cell, "warm_start", hover_start);
   if (hover_start) options.warm_start = mop.hover_decision();
   options.validate();
 

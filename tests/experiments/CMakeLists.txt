@@ -1,6 +1,11 @@
 ssmc_add_test_executable(ssmc_experiments_tests
   SOURCES main.cpp helpers.cpp test_study.cpp test_result_store.cpp test_sweep.cpp test_report.cpp
   LIBS ssmc::experiments fmt::fmt)
+if(TARGET ssmc::drl)
+  target_sources(ssmc_experiments_tests PRIVATE test_drl_cell.cpp)
+  find_package(SQLite3 REQUIRED)
+  target_link_libraries(ssmc_experiments_tests PRIVATE SQLite::SQLite3)
+endif()
 # The resume and MPI tests start the ssmc program as a child process.
 add_dependencies(ssmc_experiments_tests ssmc)
 target_compile_definitions(ssmc_experiments_tests PRIVATE SSMC_PROGRAM="$<TARGET_FILE:ssmc>"

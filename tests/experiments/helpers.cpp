@@ -80,7 +80,8 @@ std::string canonical_dump(const fs::path& database) {
       "SELECT * FROM cells ORDER BY experiment, parameters_hash",
       "SELECT run_key, experiment, parameters_hash, solver, kind, name, options, seed, "
       "scenario_hash, status, error FROM runs ORDER BY run_key",
-      "SELECT * FROM metrics WHERE name NOT LIKE 'latency%' ORDER BY run_key, name",
+      "SELECT * FROM metrics WHERE name NOT LIKE 'latency%' AND name != 'train_s' ORDER BY "
+      "run_key, name",
       "SELECT * FROM evaluations ORDER BY run_key, idx",
       "SELECT * FROM curves ORDER BY run_key, curve, idx",
       "SELECT * FROM fronts ORDER BY run_key, idx",

@@ -31,7 +31,7 @@ int wait_for(int pid);
 int run(const std::vector<std::string>& args, const std::filesystem::path& log);
 
 // Every table's content in key order, one line per row, without timings (wall_s, started_at,
-// finished_at, registered_at, created_at, latency_* metrics), host and worker.
+// finished_at, registered_at, created_at, latency_* and train_s metrics), host and worker.
 std::string canonical_dump(const std::filesystem::path& database);
 // Number of runs with status 'done' (0 while the file does not exist yet).
 long long done_runs(const std::filesystem::path& database);

@@ -12,13 +12,18 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "ssmc/atomic_file.hpp"
 #include "ssmc/drl/agent_config.hpp"
+#include "ssmc/drl/agent_policy.hpp"
 #include "ssmc/drl/checkpoint.hpp"
 #include "ssmc/drl/factory.hpp"
 #include "ssmc/drl/scalarisation.hpp"
 #include "ssmc/drl/threads.hpp"
 #include "ssmc/drl/trainer.hpp"
 #include "ssmc/pareto/front.hpp"
+#include "ssmc/reference_rates.hpp"
+#include "ssmc/scenario.hpp"
+#include "ssmc/trajectory_io.hpp"
 
 namespace ssmc::drl {
 
@@ -119,7 +124,28 @@ Loaded load_trained(const fs::path& checkpoint) {
   return l;
 }
 
-void run_evaluate(const std::string& checkpoint, std::size_t episodes, const std::string& out) {
+// Plays the agent on each evaluation seed through ssmc::run_episode and writes
+// trajectory_<k>.csv (the layout of `ssmc simulate`) with the episode's constraint counts.
+void write_trajectories(Agent& agent, const nlohmann::json& state,
+                        const std::vector<std::uint64_t>& seeds, const fs::path& out) {
+  const std::string scenario_path = state.value("scenario", std::string());
+  const Scenario scenario =
+      scenario_path.empty() ? default_scenario() : load_scenario(scenario_path);
+  env::SsmcEnv env(scenario);
+  AgentPolicy policy(agent);
+  for (std::size_t k = 0; k < seeds.size(); ++k) {
+    const EpisodeResult e = run_episode(env, policy, seeds[k]);
+    const fs::path file = out / fmt::format("trajectory_{}.csv", k);
+    write_file_atomically(file, trajectory_csv(e, reference_rates(scenario, seeds[k])));
+    std::cout << fmt::format(
+        "{}: f1 {:.4g} bit/s/Hz, f2 {:.4g} J, C6 {} / C7 {} / out of region {} of {} slots\n",
+        file.string(), e.f1_secrecy_bps_hz, e.f2_energy_j, e.c6_violations, e.c7_violations,
+        e.out_of_region_slots, e.slots.size());
+  }
+}
+
+void run_evaluate(const std::string& checkpoint, std::size_t episodes, const std::string& out,
+                  bool trajectories) {
   pin_threads();
   Loaded l = load_trained(checkpoint);
   const AgentConfig config = config_from_json(l.state.at("config"));
@@ -162,6 +188,10 @@ void run_evaluate(const std::string& checkpoint, std::size_t episodes, const std
   fs::create_directories(out);
   pareto::write_front_csv(fs::path(out) / "front.csv", front);
   std::cout << "front written to " << (fs::path(out) / "front.csv").string() << "\n";
+  if (trajectories) {
+    if (!ssmc) throw std::invalid_argument("--trajectories needs an agent trained on --env ssmc");
+    write_trajectories(*l.agent, l.state, seeds, out);
+  }
 }
 
 void run_bench_inference(const std::string& checkpoint, std::size_t decisions) {
@@ -224,15 +254,19 @@ void add_cli(CLI::App& app) {
   train_cmd->add_flag("--no-progress", args->no_progress, "no progress bar");
   train_cmd->callback([args] { run_train(*args); });
 
-  auto eval = std::make_shared<std::tuple<std::string, std::size_t, std::string>>("", 10, "");
+  auto eval =
+      std::make_shared<std::tuple<std::string, std::size_t, std::string, bool>>("", 10, "", false);
   CLI::App* eval_cmd =
       app.add_subcommand("evaluate", "evaluate a trained agent and write its front");
   eval_cmd->add_option("--checkpoint", std::get<0>(*eval), "DIR/checkpoint of ssmc train")
       ->required();
   eval_cmd->add_option("--episodes", std::get<1>(*eval), "episodes per weight (default 10)");
   eval_cmd->add_option("--out", std::get<2>(*eval), "output folder (front.csv)")->required();
-  eval_cmd->callback(
-      [eval] { run_evaluate(std::get<0>(*eval), std::get<1>(*eval), std::get<2>(*eval)); });
+  eval_cmd->add_flag("--trajectories", std::get<3>(*eval),
+                     "also write trajectory_K.csv of each evaluation episode (ssmc)");
+  eval_cmd->callback([eval] {
+    run_evaluate(std::get<0>(*eval), std::get<1>(*eval), std::get<2>(*eval), std::get<3>(*eval));
+  });
 
   // Other areas may add their own `bench` subcommands: share the parent.
   CLI::App* bench_cmd = nullptr;  // CLI11 2.1 has no get_subcommand_no_throw

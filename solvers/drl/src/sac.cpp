@@ -109,6 +109,10 @@ void SacAgent::begin_episode(std::uint64_t episode_seed, bool training) {
   if (config_.weight_conditioned) {
     Rng draw(static_cast<std::uint64_t>(config_.seed), "episode-weight", episode_seed);
     weights_ = to_vector(sample_simplex(1, draw)[0]);
+    // The draw is in float; renormalised in double so the weights pass check_weights exactly.
+    double sum = 0.0;
+    for (double w : weights_) sum += w;
+    for (double& w : weights_) w /= sum;
   } else if (mab_) {
     current_arm_ = mab_->select(rng_);
     weights_ = mab_->arm(current_arm_);

@@ -7,6 +7,7 @@
 #include <csignal>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -192,6 +193,8 @@ TrainingResult train(Agent& agent, TrainingEnvironment& env, const TrainerOption
     if (sweep.empty()) sweep.push_back({});
     for (const auto& w : sweep) {
       Evaluation e = evaluate_agent(agent, env, seeds, w);
+      e.at_env_steps = result.env_steps;
+      e.at_episodes = result.episodes;
       csv += csv_row(result.env_steps, result.episodes, e, elapsed());
       const bool has_f = e.metric_means.size() >= 2;
       progress.set_evaluation(e.mean_scalarised_return,
@@ -202,17 +205,22 @@ TrainingResult train(Agent& agent, TrainingEnvironment& env, const TrainerOption
     if (files) write_file_atomically(csv_path, csv);
   };
 
-  StopSignalScope signals;
+  std::optional<StopSignalScope> signals;
+  if (options.handle_signals) signals.emplace();
   std::uint64_t last_checkpoint = result.env_steps;
   std::uint64_t last_evaluated_episode = result.episodes;
+  auto stopping = [&] { return options.handle_signals && stop_requested().load(); };
   auto should_stop = [&] {
     progress.update(result.env_steps, result.episodes);
-    return stop_requested().load() || result.env_steps >= options.total_steps;
+    return stopping() || result.env_steps >= options.total_steps;
   };
-  while (result.env_steps < options.total_steps && !stop_requested().load()) {
+  while (result.env_steps < options.total_steps && !stopping()) {
     const std::uint64_t seed = derive_seed(options.seed, "train-episode", result.episodes);
-    if (!run_agent_episode(agent, env, seed, true, &result.env_steps, should_stop).completed) break;
+    const EpisodeSummary episode =
+        run_agent_episode(agent, env, seed, true, &result.env_steps, should_stop);
+    if (!episode.completed) break;
     ++result.episodes;
+    if (options.on_episode) options.on_episode(result.episodes, result.env_steps, episode);
     if (result.episodes % options.eval_every_episodes == 0) {
       evaluate();
       last_evaluated_episode = result.episodes;
@@ -223,7 +231,7 @@ TrainingResult train(Agent& agent, TrainingEnvironment& env, const TrainerOption
     }
     progress.update(result.env_steps, result.episodes);
   }
-  result.interrupted = stop_requested().load();
+  result.interrupted = stopping();
   if (!result.interrupted && last_evaluated_episode != result.episodes) evaluate();
   save();
   progress.update(result.env_steps, result.episodes, true);

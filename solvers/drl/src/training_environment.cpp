@@ -47,4 +47,8 @@ std::unique_ptr<TrainingEnvironment> make_training_environment(const std::string
   throw std::invalid_argument("--env " + name + ": must be ssmc or pendulum");
 }
 
+std::unique_ptr<TrainingEnvironment> make_ssmc_training_environment(Scenario scenario) {
+  return std::make_unique<SsmcTrainingEnvironment>(std::move(scenario));
+}
+
 }  // namespace ssmc::drl

@@ -1,6 +1,8 @@
 #pragma once
 // The metrics, curves, one-point front and trajectory of one played episode, shared by every cell
 // kind that ends in an environment episode (policies, replayed offline decisions, DRL evaluation).
+#include <chrono>
+#include <memory>
 #include <vector>
 
 #include "ssmc/experiments/cell.hpp"
@@ -16,6 +18,28 @@ namespace ssmc::experiments::detail {
 // violated C5 or left the region (C6/C7 are chance constraints, see the .cpp).
 CellResult episode_result(const EpisodeResult& episode, const ReferenceRates& reference,
                           const Cell& cell);
+
+// Times each decision of the wrapped policy (appendix D: decision latency).
+class TimedPolicy final : public Policy {
+ public:
+  explicit TimedPolicy(Policy& inner) : inner_(inner) {}
+  std::string name() const override { return inner_.name(); }
+  void begin_episode(const env::SsmcEnv& env, std::uint64_t seed) override {
+    inner_.begin_episode(env, seed);
+  }
+  std::vector<double> act(const env::SsmcEnv& env) override {
+    const auto start = std::chrono::steady_clock::now();
+    auto action = inner_.act(env);
+    seconds_.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    return action;
+  }
+  const std::vector<double>& seconds() const { return seconds_; }
+
+ private:
+  Policy& inner_;
+  std::vector<double> seconds_;
+};
 
 // Metrics latency_median_us, latency_p95_us, latency_max_us of per-decision wall times.
 void add_latency(CellResult& result, const std::vector<double>& seconds);

@@ -38,6 +38,8 @@ EpisodeSummary run_agent_episode(Agent& agent, TrainingEnvironment& env, std::ui
 std::vector<std::uint64_t> evaluation_seeds(std::size_t count, std::uint64_t base = 20250101);
 
 struct Evaluation {
+  std::uint64_t at_env_steps = 0;  // training steps and episodes when it was taken (train())
+  std::uint64_t at_episodes = 0;
   std::vector<double> weights;
   std::vector<double> mean_reward_sum;  // per objective, over the episodes
   double mean_scalarised_return = 0.0;  // with `weights`
@@ -66,6 +68,12 @@ struct TrainerOptions {
   std::vector<std::vector<double>> eval_weights;
   std::string scenario_path;  // recorded in trainer.json for `ssmc evaluate`
   nlohmann::json run_info = nlohmann::json::object();  // merged into trainer.json (the CLI: config)
+  // SIGINT/SIGTERM stop training cleanly (checkpoint, then return). Sweeps turn this off: there
+  // the signal ends the process and the result store keeps every finished cell.
+  bool handle_signals = true;
+  // Called after every completed training episode with its 1-based index and the step count.
+  std::function<void(std::uint64_t episode, std::uint64_t env_steps, const EpisodeSummary&)>
+      on_episode;
 };
 
 struct TrainingResult {

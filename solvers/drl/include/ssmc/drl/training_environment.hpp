@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ssmc/env/environment.hpp"
+#include "ssmc/scenario.hpp"
 
 namespace ssmc::drl {
 
@@ -55,5 +56,7 @@ class GenericTrainingEnvironment final : public TrainingEnvironment {
 // scenario when empty). Throws std::invalid_argument for another name.
 std::unique_ptr<TrainingEnvironment> make_training_environment(const std::string& name,
                                                                const std::string& scenario_path);
+// The ssmc environment on a scenario already in memory (sweeps, which hold their grid points).
+std::unique_ptr<TrainingEnvironment> make_ssmc_training_environment(Scenario scenario);
 
 }  // namespace ssmc::drl

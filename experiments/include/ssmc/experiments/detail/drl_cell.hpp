@@ -1,0 +1,28 @@
+#pragma once
+// The `drl` cell kind: a deep-RL agent of ssmc::drl trained on the environment of the cell's grid
+// point, then played (deterministic actions) on the realisation of the cell's seed.
+#include <string>
+#include <vector>
+
+#include "ssmc/experiments/cell.hpp"
+#include "ssmc/experiments/cell_result.hpp"
+
+namespace ssmc::experiments::detail {
+
+std::vector<std::string> drl_algorithm_names();
+
+// Training: `episodes` episodes on seeds derive_seed(cell seed, "train-episode", k), evaluated
+// every `evaluation_every` episodes on the trainer's fixed evaluation seeds (the same for every
+// cell, so curves compare across solvers). The result holds
+//   evaluations   — (episode, step, f1, f2) of every evaluation: the convergence curves;
+//   curves        — training_return and evaluation_return per episode, scalarised with the
+//                   reporting weight (the cell's weight, 0.5/0.5 by default), plus the played
+//                   episode's secrecy and energy per slot;
+//   metrics       — those of every played episode (f1, f2, violations, ...), the decision latency,
+//                   scalarised_return, train_episodes, train_steps, train_s;
+//   front         — the played episode's point; a weight-conditioned agent plays tau_1 = 0, 0.1,
+//                   ..., 1 and the front holds every point;
+//   trajectory    — the played episode at the reporting weight.
+CellResult run_drl_cell(const Cell& cell);
+
+}  // namespace ssmc::experiments::detail

@@ -1,0 +1,175 @@
+#include "ssmc/experiments/detail/drl_cell.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+
+#include "ssmc/drl/agent_config.hpp"
+#include "ssmc/drl/agent_policy.hpp"
+#include "ssmc/drl/factory.hpp"
+#include "ssmc/drl/scalarisation.hpp"
+#include "ssmc/drl/threads.hpp"
+#include "ssmc/drl/trainer.hpp"
+#include "ssmc/drl/training_environment.hpp"
+#include "ssmc/experiments/detail/cell_options.hpp"
+#include "ssmc/experiments/detail/episode_metrics.hpp"
+#include "ssmc/reference_rates.hpp"
+
+namespace ssmc::experiments::detail {
+namespace {
+
+struct DrlCellOptions {
+  std::size_t episodes = 2000;
+  std::size_t evaluation_every = 80;
+  std::size_t evaluation_episodes = 5;
+};
+
+std::string json_scalar_text(const nlohmann::json& value) {
+  return value.is_string() ? value.get<std::string>() : value.dump();
+}
+
+drl::AgentConfig agent_config(const Cell& cell) {
+  drl::AgentConfig config;
+  config.algorithm = cell.name;
+  config.seed = static_cast<std::int64_t>(cell.seed);
+  drl::apply_environment_defaults(config, "ssmc");
+  double learning_rate = std::nan("");
+  read_option(cell, "learning_rate", learning_rate);
+  if (!std::isnan(learning_rate)) {
+    config.actor_learning_rate = learning_rate;
+    config.critic_learning_rate = learning_rate;
+  }
+  read_option(cell, "actor_learning_rate", config.actor_learning_rate);
+  read_option(cell, "critic_learning_rate", config.critic_learning_rate);
+  read_option(cell, "hidden_width", config.hidden_width);
+  read_option(cell, "soft_update", config.soft_update);
+  read_option(cell, "weight_conditioned", config.weight_conditioned);
+  double tau_1 = std::nan("");
+  read_option(cell, "weight", tau_1);
+  if (!std::isnan(tau_1)) {
+    if (!(tau_1 >= 0.0 && tau_1 <= 1.0))
+      throw std::invalid_argument(
+          fmt::format("{}: solver '{}': option weight = {}: tau_1 must lie in [0, 1]",
+                      cell.experiment, cell.solver, tau_1));
+    config.weights = drl::two_objective_weights(tau_1);
+  }
+  if (const auto it = cell.options.find("agent"); it != cell.options.end()) {
+    if (!it->is_object())
+      throw std::invalid_argument(
+          fmt::format("{}: solver '{}': option agent = {} must be a table of key = value",
+                      cell.experiment, cell.solver, it->dump()));
+    for (auto field = it->begin(); field != it->end(); ++field) {
+      try {
+        drl::apply_override(config, field.key() + "=" + json_scalar_text(field.value()));
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(fmt::format("{}: solver '{}': option agent: {}",
+                                                cell.experiment, cell.solver, e.what()));
+      }
+    }
+  }
+  return config;
+}
+
+// LibTorch's initialisers draw from its one global generator, which each agent seeds in its
+// constructor: constructions take turns so that concurrent cells initialise reproducibly.
+std::unique_ptr<drl::Agent> make_agent_reproducibly(const drl::AgentConfig& config,
+                                                    const drl::TrainingEnvironment& env) {
+  static std::mutex construction;
+  std::lock_guard lock(construction);
+  return drl::make_agent(config, env.observation_size(), env.action_size(), env.reward_size());
+}
+
+}  // namespace
+
+std::vector<std::string> drl_algorithm_names() {
+  return drl::algorithm_names();
+}
+
+CellResult run_drl_cell(const Cell& cell) {
+  drl::pin_threads();
+  DrlCellOptions options;
+  read_option(cell, "episodes", options.episodes);
+  read_option(cell, "evaluation_every", options.evaluation_every);
+  read_option(cell, "evaluation_episodes", options.evaluation_episodes);
+  for (const auto& [key, value] : {std::pair{"episodes", options.episodes},
+                                   std::pair{"evaluation_every", options.evaluation_every},
+                                   std::pair{"evaluation_episodes", options.evaluation_episodes}})
+    if (value == 0)
+      throw std::invalid_argument(fmt::format("{}: solver '{}': option {} = 0: must be >= 1",
+                                              cell.experiment, cell.solver, key));
+
+  const drl::AgentConfig config = agent_config(cell);
+  auto env = drl::make_ssmc_training_environment(cell.scenario);
+  if (env->reward_size() != 2)
+    throw std::invalid_argument(
+        fmt::format("{}: solver '{}': the drl cell kind needs the two "
+                    "objectives of the ssmc environment, not {}",
+                    cell.experiment, cell.solver, env->reward_size()));
+  const std::unique_ptr<drl::Agent> agent = make_agent_reproducibly(config, *env);
+  const std::vector<double> reporting = config.resolved_weights(env->reward_size());
+
+  Curve training{"training_return", "episode", {}, {}};
+  drl::TrainerOptions trainer;
+  trainer.total_steps = options.episodes * env->max_episode_steps();
+  trainer.seed = cell.seed;
+  trainer.eval_every_episodes = options.evaluation_every;
+  trainer.eval_episodes = options.evaluation_episodes;
+  trainer.progress = false;
+  trainer.handle_signals = false;
+  if (config.weight_conditioned) trainer.eval_weights = {reporting};
+  trainer.on_episode = [&](std::uint64_t episode, std::uint64_t, const drl::EpisodeSummary& s) {
+    training.x.push_back(static_cast<double>(episode));
+    training.y.push_back(drl::scalarise(s.reward_sum, reporting));
+  };
+  const auto started = std::chrono::steady_clock::now();
+  const drl::TrainingResult trained = drl::train(*agent, *env, trainer);
+  const double train_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+  env::SsmcEnv played(cell.scenario);
+  drl::AgentPolicy policy(*agent);
+  const ReferenceRates reference = reference_rates(cell.scenario, cell.seed);
+  if (config.weight_conditioned) agent->set_weights(reporting);
+  TimedPolicy timed(policy);
+  const EpisodeResult episode = run_episode(played, timed, cell.seed);
+  CellResult result = episode_result(episode, reference, cell);
+  add_latency(result, timed.seconds());
+
+  Curve evaluation{"evaluation_return", "episode", {}, {}};
+  for (const auto& e : trained.evaluations) {
+    result.evaluations.push_back({static_cast<std::int64_t>(e.at_episodes),
+                                  static_cast<std::int64_t>(e.at_env_steps), e.metric_means.at(0),
+                                  e.metric_means.at(1)});
+    evaluation.x.push_back(static_cast<double>(e.at_episodes));
+    evaluation.y.push_back(drl::scalarise(e.mean_reward_sum, reporting));
+  }
+
+  result.curves.push_back(std::move(training));
+  result.curves.push_back(std::move(evaluation));
+  result.metrics["scalarised_return"] = drl::scalarise(episode.reward_sum, reporting);
+  result.metrics["weight_tau_1"] = reporting.front();
+  result.metrics["train_episodes"] = static_cast<double>(trained.episodes);
+  result.metrics["train_steps"] = static_cast<double>(trained.env_steps);
+  result.metrics["train_s"] = train_s;
+  result.front->points.front().weight = reporting.front();
+
+  if (config.weight_conditioned) {
+    // One policy for every weight: the front of the played realisation.
+    for (int k = 0; k <= 10; ++k) {
+      const double tau_1 = k / 10.0;
+      if (std::abs(tau_1 - reporting.front()) < 1e-12) continue;
+      agent->set_weights(drl::two_objective_weights(tau_1));
+      const EpisodeResult e = run_episode(played, policy, cell.seed);
+      pareto::FrontPoint point = episode_result(e, reference, cell).front->points.front();
+      point.weight = tau_1;
+      result.front->points.push_back(std::move(point));
+    }
+    agent->set_weights(reporting);
+  }
+  return result;
+}
+
+}  // namespace ssmc::experiments::detail

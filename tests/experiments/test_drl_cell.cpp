@@ -1,0 +1,123 @@
+// The drl cell kind: an agent trained inside a sweep, its learning curves, evaluations, front and
+// played trajectory in the result store, reproducible across worker counts.
+#include <catch2/catch.hpp>
+#include <string>
+
+#include "helpers.hpp"
+#include "ssmc/experiments/cell.hpp"
+#include "ssmc/experiments/detail/sqlite.hpp"
+#include "ssmc/experiments/result_store.hpp"
+
+#include <sqlite3.h>
+#include "ssmc/experiments/sweep.hpp"
+
+using namespace ssmc::experiments;
+using namespace ssmc::experiments::testing;
+
+namespace {
+
+// Small budgets: 30 episodes of 40 slots, updates from step 200.
+const std::string drl_study = R"(
+name = "drl-cells"
+description = "drl cell kind test"
+seeds = [1, 2]
+[budget]
+episodes = 30
+evaluation_every = 10
+evaluation_episodes = 1
+[[solver]]
+kind = "drl"
+name = "sac"
+[solver.options]
+agent = { warmup_steps = 200 }
+[[solver]]
+kind = "drl"
+name = "transsac"
+[solver.options]
+agent = { warmup_steps = 200 }
+[[solver]]
+kind = "drl"
+name = "ppo"
+[solver.options]
+agent = { rollout_steps = 400, ppo_epochs = 2 }
+[[solver]]
+kind = "drl"
+name = "sac"
+label = "sac-conditioned"
+[solver.options]
+weight_conditioned = true
+weight = 0.25
+agent = { warmup_steps = 200 }
+)";
+
+long long count(detail::Connection& db, const std::string& sql) {
+  auto st = db.prepare(sql);
+  REQUIRE(st.step());
+  return st.integer(0);
+}
+
+}  // namespace
+
+TEST_CASE("drl cells store curves, evaluations, a front and the played trajectory", "[drl_cell]") {
+  TempDir dir("drl-cell");
+  const Study study = parse_study(drl_study, "drl.toml", false);
+  SweepOptions options;
+  options.jobs = 2;
+  const SweepSummary summary = run_sweep(study, dir / "two.db", options);
+  REQUIRE(summary.done == 8);
+  REQUIRE(summary.failed == 0);
+
+  detail::Connection db(dir / "two.db", SQLITE_OPEN_READONLY);
+  // 30 training episodes per run; evaluations after episodes 10, 20 and 30.
+  CHECK(count(db, "SELECT COUNT(*) FROM curves WHERE curve = 'training_return'") == 8 * 30);
+  CHECK(count(db, "SELECT COUNT(*) FROM curves WHERE curve = 'evaluation_return'") == 8 * 3);
+  CHECK(count(db, "SELECT COUNT(*) FROM evaluations") == 8 * 3);
+  CHECK(count(db, "SELECT COUNT(*) FROM evaluations WHERE episode = 30 AND step = 1200") == 8);
+  CHECK(count(db, "SELECT COUNT(*) FROM trajectories") == 8);
+  CHECK(count(db, "SELECT COUNT(*) FROM metrics WHERE name = 'train_steps' AND value = 1200") == 8);
+  CHECK(count(db, "SELECT COUNT(*) FROM metrics WHERE name = 'slots' AND value = 40") == 8);
+  // A fixed-weight agent gives one point at its weight; the weight-conditioned one a front over
+  // tau_1 = 0, 0.1, ..., 1 and its own 0.25.
+  CHECK(count(db,
+              "SELECT COUNT(*) FROM fronts JOIN runs USING(run_key) WHERE solver = 'sac' AND "
+              "weight = 0.5") == 2);
+  CHECK(count(db,
+              "SELECT COUNT(*) FROM fronts JOIN runs USING(run_key) WHERE solver = "
+              "'sac-conditioned'") == 2 * 12);
+  CHECK(count(db,
+              "SELECT COUNT(*) FROM metrics JOIN runs USING(run_key) WHERE solver = "
+              "'sac-conditioned' AND metrics.name = 'weight_tau_1' AND value = 0.25") == 2);
+
+  // Concurrent cells initialise their networks from LibTorch's one global generator: the content
+  // must not depend on how many run at once.
+  options.jobs = 1;
+  run_sweep(study, dir / "one.db", options);
+  CHECK(canonical_dump(dir / "one.db") == canonical_dump(dir / "two.db"));
+}
+
+TEST_CASE("drl cell options are checked: unknown algorithm, agent key and bad weight",
+          "[drl_cell]") {
+  auto with = [](const std::string& solver) {
+    return "name = \"bad\"\nseeds = [1]\n[budget]\nepisodes = 1\n[[solver]]\nkind = \"drl\"\n" +
+           solver;
+  };
+  CHECK_THROWS_WITH(expand_cells(parse_study(with("name = \"a2c\"\n"), "bad.toml", false)),
+                    Catch::Contains("a2c"));
+  TempDir dir("drl-cell-bad");
+  // The one run of `solver` fails; its error as the store keeps it.
+  auto error_of = [&](const std::string& solver, const std::string& db_name) {
+    SweepOptions options;
+    options.jobs = 1;
+    const SweepSummary summary =
+        run_sweep(parse_study(with(solver), "bad.toml", false), dir / db_name, options);
+    CHECK(summary.failed == 1);
+    detail::Connection db(dir / db_name, SQLITE_OPEN_READONLY);
+    auto st = db.prepare("SELECT error FROM runs");
+    REQUIRE(st.step());
+    return st.text(0);
+  };
+  CHECK_THAT(error_of("name = \"sac\"\n[solver.options]\nagent = { warmup = 3 }\n", "a.db"),
+             Catch::Contains("agent") && Catch::Contains("warmup"));
+  CHECK_THAT(error_of("name = \"sac\"\n[solver.options]\nweight = 1.5\n", "b.db"),
+             Catch::Contains("weight = 1.5") && Catch::Contains("[0, 1]"));
+}
