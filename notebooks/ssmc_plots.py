@@ -395,15 +395,20 @@ def _grid_value_label(key: str, value) -> str:
 
 
 def reward_curves(study: Study) -> pd.DataFrame:
-    """Training curves per episode of the learning runs: the curves whose x is 'episode', the
-    reward ones preferred; the evaluations' secrecy rate when a run stored no such curve."""
+    """Learning curves per episode of the deep-RL runs: the scalarised return on the fixed
+    evaluation seeds (`evaluation_return`, written by the drl cell kind every `evaluation_every`
+    episodes), else the training episodes' return (`training_return`), else any curve over
+    episodes; the evaluations' secrecy rate when a run stored no such curve."""
     curves = study.curves()
     curves = curves[curves.x_name == "episode"]
     if len(curves):
-        rewardish = curves[curves.curve.str.contains("reward")]
-        curves = rewardish if len(rewardish) else curves
-        first = curves.groupby("run_key").curve.transform("min")
-        curves = curves[curves.curve == first]
+        for preferred in ("evaluation_return", "training_return"):
+            if (curves.curve == preferred).any():
+                curves = curves[curves.curve == preferred]
+                break
+        else:
+            first = curves.groupby("run_key").curve.transform("min")
+            curves = curves[curves.curve == first]
         return curves.rename(columns={"x": "episode", "y": "value"}).assign(
             quantity=curves.curve.iloc[0])
     ev = study.evaluations()
@@ -413,6 +418,10 @@ def reward_curves(study: Study) -> pd.DataFrame:
 def _quantity_label(quantity: str) -> str:
     if quantity == "evaluation f1":
         return "evaluation secrecy rate (bit/s/Hz)"
+    if quantity == "evaluation_return":
+        return "evaluation return (scalarised)"
+    if quantity == "training_return":
+        return "training return (scalarised)"
     return "average reward" if "reward" in quantity else quantity.replace("_", " ")
 
 

@@ -49,7 +49,13 @@ void merge(nlohmann::json& target, const nlohmann::json& values, const CellKind&
           "{}: option '{}' is not an option of cell kind '{}'; its options are {}", where, it.key(),
           kind.name,
           kind.options.empty() ? "none" : fmt::format("{}", fmt::join(kind.options, ", "))));
-    if (known) target[it.key()] = *it;
+    if (!known) continue;
+    // Tables of options (the drl kind's `agent`) merge key by key, so a budget's entries and a
+    // solver's own survive together.
+    if (it->is_object() && target.contains(it.key()) && target[it.key()].is_object())
+      target[it.key()].update(*it, /*merge_objects=*/true);
+    else
+      target[it.key()] = *it;
   }
 }
 

@@ -124,6 +124,12 @@ void RewardParameters::describe(FieldList& f) {
       .real("discount", discount, "γ (Table II)", 0.0, 1.0);
 }
 
+void StateParameters::describe(FieldList& f) {
+  f.flag("uav_velocity", uav_velocity,
+         "the UAV's velocity over the last slot in the state (Eq. 11's kinetic term depends on "
+         "it); false = Eq. 16 exactly");
+}
+
 void VesselSpec::describe(FieldList& f) {
   f.real("start_x_m", start_x_m, "start north, m")
       .real("start_y_m", start_y_m, "start east, m")
@@ -178,6 +184,7 @@ std::vector<SectionRef> single_sections(Scenario& s) {
           {"channel_s2v", fields_of(s.s2v)},
           {"channel_u2v", fields_of(s.u2v)},
           {"reward", fields_of(s.reward)},
+          {"state", fields_of(s.state)},
           {"vessel_model", fields_of(s.vessel_model)},
           {"route_controller", fields_of(s.route_controller)},
           {"sea", fields_of(s.sea)}};
@@ -194,6 +201,7 @@ const char* const kSectionDocs[][2] = {
     {"channel_s2v", "Satellite-to-vessel channel, Eqs. 4-5"},
     {"channel_u2v", "UAV-to-vessel channel, Eqs. 6-7"},
     {"reward", "MDP reward, Eq. 18 (MODEL.md §7)"},
+    {"state", "MDP state beyond Eq. 16 (docs/environment.md)"},
     {"vessel_model", "Vessel 6-DOF model, Eqs. 2-3 (docs/vessel.md)"},
     {"route_controller", "Vessel route following (docs/vessel.md)"},
     {"sea", "Wind, current and waves per episode (docs/vessel.md)"},

@@ -52,5 +52,23 @@ expect_error "broken TOML" "not valid TOML" -- "$ssmc" scenario check "$work/bro
 expect_error "unknown policy" 'policy "teleport": unknown' -- "$ssmc" simulate --policy teleport --out "$work/x"
 expect_error "missing file" "cannot open" -- "$ssmc" simulate --scenario "$work/none.toml" --out "$work/x"
 
+# Deep RL, when this program has it: Ctrl-C saves a checkpoint and exits 130; --resume finishes.
+if "$ssmc" train --help > /dev/null 2>&1; then
+  "$ssmc" train --algo sac --env pendulum --steps 200000 --seed 2 --out "$work/train" --no-progress > "$work/train.log" 2>&1 &
+  pid=$!
+  for _ in $(seq 1 300); do grep -q '' "$work/train/evaluations.csv" 2>/dev/null && break; sleep 0.1; done
+  kill -INT "$pid"; wait "$pid"; rc=$?
+  check "train: Ctrl-C exits 130 (got $rc)" test "$rc" -eq 130
+  check "train: Ctrl-C saved a checkpoint" test -s "$work/train/checkpoint/trainer.json"
+  check "train: Ctrl-C says how to resume" grep -q -- "--resume" "$work/train.log"
+  steps=$(sed -n 's/.*"env_steps": \([0-9]*\).*/\1/p' "$work/train/checkpoint/trainer.json")
+  "$ssmc" train --algo sac --env pendulum --steps $((steps + 400)) --seed 2 --out "$work/train" --resume --no-progress > /dev/null 2>&1
+  check "train: --resume finishes the run" test $? -eq 0
+  "$ssmc" evaluate --policy greedy --episodes 1 --out "$work/greedy-eval" > /dev/null
+  check "evaluate --policy writes a front" grep -q greedy "$work/greedy-eval/front.csv"
+  expect_error "evaluate without a source" "--checkpoint DIR or --policy NAME" -- "$ssmc" evaluate --out "$work/e"
+  expect_error "evaluate unknown policy" 'policy "teleport": unknown' -- "$ssmc" evaluate --policy teleport --out "$work/e"
+fi
+
 echo "cli: $pass passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -38,7 +38,7 @@ TEST_CASE("environment: same seed, same episode, bit for bit", "[env]") {
 
 TEST_CASE("environment: sizes, episode length and refusal of bad actions", "[env]") {
   SsmcEnv env(ssmc::default_scenario());
-  CHECK(env.observation_size() == 31);  // Eq. 16: 12 + 12 + 1 + 3 + 3
+  CHECK(env.observation_size() == 34);  // Eq. 16: 12 + 12 + 1 + 3 + 3, plus the UAV velocity 3
   CHECK(env.action_size() == 4);
   CHECK(env.reward_size() == 2);
   CHECK_THROWS_WITH(env.step(std::vector<double>{0, 0, 0, 0}), Catch::Contains("reset"));
@@ -201,4 +201,27 @@ TEST_CASE("trajectory.csv has one row per slot and the documented columns", "[io
         "uav0_power_dbm", "rate_alice0_bps_hz", "rate_eve0_bps_hz", "secrecy_rate_bps_hz",
         "energy_j", "c6_margin_alice0_db", "c7_margin_eve0_db", "out_of_region"})
     CHECK(csv.find(col) != std::string::npos);
+}
+
+TEST_CASE("environment: the UAV velocity in the state is the last slot's displacement / dt",
+          "[env]") {
+  ssmc::Scenario literal = ssmc::default_scenario();
+  literal.state.uav_velocity = false;
+  CHECK(SsmcEnv(literal).observation_size() == 31);  // Eq. 16 exactly
+
+  const ssmc::Scenario s = ssmc::default_scenario();
+  SsmcEnv env(s);
+  const auto first = env.reset(3);
+  // UAV block: power, x, y, z, v_x, v_y, v_z after the 24 vessel entries; zero at the start.
+  CHECK(first[28] == 0.0);
+  CHECK(first[29] == 0.0);
+  CHECK(first[30] == 0.0);
+  const Eigen::Vector3d before = env.uav_position().front();
+  const auto step = env.step(std::vector<double>{0.1, -0.05, 0.2, 0.0});
+  REQUIRE_FALSE(step.info.out_of_region);
+  const Eigen::Vector3d v = (env.uav_position().front() - before) / s.time.slot_s;
+  CHECK(step.observation[28] == Approx(v.x() / s.uav.max_horizontal_speed_mps));
+  CHECK(step.observation[29] == Approx(v.y() / s.uav.max_horizontal_speed_mps));
+  CHECK(step.observation[30] == Approx(v.z() / s.uav.max_vertical_speed_mps));
+  CHECK(step.observation[28] == Approx(0.1));  // 2 m of the 20 m a slot allows
 }

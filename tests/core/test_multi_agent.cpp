@@ -30,7 +30,7 @@ ssmc::Scenario two_uavs_two_eves(bool same_place) {
 TEST_CASE("multi-UAV: one action block per UAV and the sizes follow the counts", "[env][multi]") {
   ssmc::env::SsmcEnv env(two_uavs_two_eves(false));
   CHECK(env.action_size() == 8);
-  CHECK(env.observation_size() == 12 * 3 + 4 * 2 + 3);
+  CHECK(env.observation_size() == 12 * 3 + 7 * 2 + 3);
   env.reset(1);
   const auto s = env.step(std::vector<double>{0.5, 0, 0, 0, -0.5, 0, 0, 0});
   CHECK(s.info.uav_position[0].x() == Approx(50.0));

@@ -121,3 +121,24 @@ TEST_CASE("drl cell options are checked: unknown algorithm, agent key and bad we
   CHECK_THAT(error_of("name = \"sac\"\n[solver.options]\nweight = 1.5\n", "b.db"),
              Catch::Contains("weight = 1.5") && Catch::Contains("[0, 1]"));
 }
+
+TEST_CASE("agent tables of the budget and of a solver merge key by key", "[drl_cell]") {
+  const Study study = parse_study(R"(
+name = "merge"
+seeds = [1]
+[budget]
+agent = { warmup_steps = 300, batch_size = 64 }
+[[solver]]
+kind = "drl"
+name = "sac"
+[solver.options]
+agent = { gradient_steps = 2, batch_size = 32 }
+)",
+                                  "merge.toml", false);
+  const auto cells = expand_cells(study);
+  REQUIRE(cells.size() == 1);
+  const auto& agent = cells.front().options.at("agent");
+  CHECK(agent.at("warmup_steps") == 300);
+  CHECK(agent.at("gradient_steps") == 2);
+  CHECK(agent.at("batch_size") == 32);  // the solver's own value wins
+}

@@ -127,6 +127,15 @@ struct RewardParameters {                     // Eq. 18, MODEL.md §7
   void describe(FieldList& f);
 };
 
+// What the MDP state holds beyond Eq. 16 (MODEL.md §7, docs/environment.md).
+struct StateParameters {
+  // The UAV's velocity over the last slot. Eq. 11's kinetic term makes a slot's energy depend on
+  // the previous slot's speed, which Eq. 16's state (UAV position only) does not contain; with it
+  // the reward is a function of (state, action). Off reproduces Eq. 16 exactly.
+  bool uav_velocity = true;
+  void describe(FieldList& f);
+};
+
 // One vessel: start point and route in the scene frame; route perturbed per episode.
 struct VesselSpec {
   double start_x_m = 0.0, start_y_m = 0.0;
@@ -150,6 +159,7 @@ struct Scenario {
   S2vChannelParameters s2v;
   U2vChannelParameters u2v;
   RewardParameters reward;
+  StateParameters state;
   std::vector<VesselSpec> alices;
   std::vector<VesselSpec> eves;
   vessel::VesselParameters vessel_model;

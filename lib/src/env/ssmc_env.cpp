@@ -22,8 +22,9 @@ constexpr double kPi = std::numbers::pi;
 SsmcEnv::SsmcEnv(Scenario scenario)
     : factory_(std::move(scenario)),
       links_(factory_.scenario()),
-      observation_size_(12 * (factory_.scenario().alices.size() + factory_.scenario().eves.size()) +
-                        4 * factory_.scenario().uavs.size() + 3) {}
+      observation_size_(
+          12 * (factory_.scenario().alices.size() + factory_.scenario().eves.size()) +
+          (factory_.scenario().state.uav_velocity ? 7 : 4) * factory_.scenario().uavs.size() + 3) {}
 
 std::vector<double> SsmcEnv::reset(std::uint64_t seed) {
   realisation_ = factory_.make(seed);
@@ -33,6 +34,7 @@ std::vector<double> SsmcEnv::reset(std::uint64_t seed) {
   uav_position_ = realisation_.uav_start;
   uav_power_dbm_.assign(uav_count(), s.uav.power_min_dbm);
   previous_forward_speed_mps_.assign(uav_count(), 0.0);
+  previous_velocity_mps_.assign(uav_count(), Eigen::Vector3d::Zero());
   transmit_energy_j_.assign(uav_count(), 0.0);
   return observation();
 }
@@ -63,6 +65,11 @@ std::vector<double> SsmcEnv::observation() const {
     obs.push_back((uav_position_[u].x() - cx) / hx);
     obs.push_back((uav_position_[u].y() - cy) / hy);
     obs.push_back((uav_position_[u].z() - cz) / hz);
+    if (s.state.uav_velocity) {
+      obs.push_back(previous_velocity_mps_[u].x() / s.uav.max_horizontal_speed_mps);
+      obs.push_back(previous_velocity_mps_[u].y() / s.uav.max_horizontal_speed_mps);
+      obs.push_back(previous_velocity_mps_[u].z() / s.uav.max_vertical_speed_mps);
+    }
   }
   const Eigen::Vector3d sat = realisation_.serving_satellite_position(slot_);
   for (int k = 0; k < 3; ++k) obs.push_back(sat(k) / kSatelliteScale_m);
@@ -132,6 +139,7 @@ SsmcStep SsmcEnv::step(std::span<const double> action) {
     const double energy =
         slot_energy_j(s.propulsion, s.uav, s.time.slot_s, motion, previous_forward_speed_mps_[u]);
     previous_forward_speed_mps_[u] = forward_speed_mps(motion, s.time.slot_s);
+    previous_velocity_mps_[u] = d / s.time.slot_s;
     uav_position_[u] = clipped;
     uav_power_dbm_[u] = c.power_dbm;
     power_w[u] = units::dbm_to_watt(c.power_dbm);

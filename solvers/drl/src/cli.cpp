@@ -144,9 +144,62 @@ void write_trajectories(Agent& agent, const nlohmann::json& state,
   }
 }
 
-void run_evaluate(const std::string& checkpoint, std::size_t episodes, const std::string& out,
-                  bool trajectories) {
+struct EvaluateArguments {
+  std::string checkpoint, policy, scenario, out;
+  std::size_t episodes = 10;
+  double report_tau_1 = 0.5;
+  bool trajectories = false;
+};
+
+// A scripted policy of ssmc::make_policy on the trainer's evaluation seeds, reported as agents
+// are: the baseline rows of a learning comparison.
+void run_evaluate_policy(const EvaluateArguments& a) {
+  const Scenario scenario = a.scenario.empty() ? default_scenario() : load_scenario(a.scenario);
+  const std::vector<double> reporting = two_objective_weights(a.report_tau_1);
+  const auto seeds = evaluation_seeds(a.episodes);
+  std::vector<double> reward_sum(2, 0.0);
+  double f1 = 0.0, f2 = 0.0, violated = 0.0, slots = 0.0;
+  env::SsmcEnv env(scenario);
+  const std::unique_ptr<Policy> policy = make_policy(a.policy);
+  fs::create_directories(a.out);
+  for (std::size_t k = 0; k < seeds.size(); ++k) {
+    const EpisodeResult e = run_episode(env, *policy, seeds[k]);
+    for (std::size_t m = 0; m < 2; ++m) reward_sum[m] += e.reward_sum[m] / double(seeds.size());
+    f1 += e.f1_secrecy_bps_hz / double(seeds.size());
+    f2 += e.f2_energy_j / double(seeds.size());
+    for (const auto& slot : e.slots)
+      violated += slot.c5_violated || slot.c6_violated || slot.c7_violated || slot.out_of_region;
+    slots += double(e.slots.size());
+    if (a.trajectories)
+      write_file_atomically(fs::path(a.out) / fmt::format("trajectory_{}.csv", k),
+                            trajectory_csv(e, reference_rates(scenario, seeds[k])));
+  }
+  pareto::Front front = pareto::make_ssmc_front();
+  pareto::FrontPoint p;
+  p.solver = a.policy;
+  p.scenario = a.scenario.empty() ? "default" : a.scenario;
+  p.weight = a.report_tau_1;
+  p.objectives = {f1, f2};
+  p.feasible = violated == 0.0;
+  p.extras = {{"violation_share", fmt::format("{:.6g}", violated / slots)},
+              {"episodes", std::to_string(a.episodes)},
+              {"mean_scalarised_return", fmt::format("{:.17g}", scalarise(reward_sum, reporting))}};
+  front.points.push_back(p);
+  pareto::write_front_csv(fs::path(a.out) / "front.csv", front);
+  std::cout << fmt::format(
+      "{}: mean return ({:.6g}, {:.6g}), scalarised at tau_1 {:.2f}: {:.6g}, f1_secrecy_bps_hz "
+      "{:.6g}, f2_energy_j {:.6g}, violation_share {:.6g}\n",
+      a.policy, reward_sum[0], reward_sum[1], a.report_tau_1, scalarise(reward_sum, reporting), f1,
+      f2, violated / slots);
+  std::cout << "front written to " << (fs::path(a.out) / "front.csv").string() << "\n";
+}
+
+void run_evaluate(const EvaluateArguments& a) {
   pin_threads();
+  if (!a.policy.empty()) return run_evaluate_policy(a);
+  const std::string& checkpoint = a.checkpoint;
+  const std::size_t episodes = a.episodes;
+  const std::string& out = a.out;
   Loaded l = load_trained(checkpoint);
   const AgentConfig config = config_from_json(l.state.at("config"));
   std::vector<std::vector<double>> sweep = {{}};
@@ -180,6 +233,9 @@ void run_evaluate(const std::string& checkpoint, std::size_t episodes, const std
     p.extras.push_back({"env_steps", std::to_string(l.state.value("env_steps", std::uint64_t{0}))});
     std::cout << fmt::format("tau_1 {:.2f}: mean scalarised return {:.6g}", p.weight,
                              e.mean_scalarised_return);
+    if (ssmc && !config.weight_conditioned && e.weights[0] != a.report_tau_1)
+      std::cout << fmt::format(" (at tau_1 {:.2f}: {:.6g})", a.report_tau_1,
+                               scalarise(e.mean_reward_sum, two_objective_weights(a.report_tau_1)));
     front.points.push_back(std::move(p));
     for (std::size_t k = 0; k < names.size(); ++k)
       std::cout << fmt::format(", {} {:.6g}", names[k], e.metric_means[k]);
@@ -188,7 +244,7 @@ void run_evaluate(const std::string& checkpoint, std::size_t episodes, const std
   fs::create_directories(out);
   pareto::write_front_csv(fs::path(out) / "front.csv", front);
   std::cout << "front written to " << (fs::path(out) / "front.csv").string() << "\n";
-  if (trajectories) {
+  if (a.trajectories) {
     if (!ssmc) throw std::invalid_argument("--trajectories needs an agent trained on --env ssmc");
     write_trajectories(*l.agent, l.state, seeds, out);
   }
@@ -254,18 +310,29 @@ void add_cli(CLI::App& app) {
   train_cmd->add_flag("--no-progress", args->no_progress, "no progress bar");
   train_cmd->callback([args] { run_train(*args); });
 
-  auto eval =
-      std::make_shared<std::tuple<std::string, std::size_t, std::string, bool>>("", 10, "", false);
-  CLI::App* eval_cmd =
-      app.add_subcommand("evaluate", "evaluate a trained agent and write its front");
-  eval_cmd->add_option("--checkpoint", std::get<0>(*eval), "DIR/checkpoint of ssmc train")
-      ->required();
-  eval_cmd->add_option("--episodes", std::get<1>(*eval), "episodes per weight (default 10)");
-  eval_cmd->add_option("--out", std::get<2>(*eval), "output folder (front.csv)")->required();
-  eval_cmd->add_flag("--trajectories", std::get<3>(*eval),
+  auto eval = std::make_shared<EvaluateArguments>();
+  CLI::App* eval_cmd = app.add_subcommand(
+      "evaluate", "evaluate a trained agent (or a scripted baseline) and write its front");
+  auto* from_checkpoint =
+      eval_cmd->add_option("--checkpoint", eval->checkpoint, "DIR/checkpoint of ssmc train");
+  auto* from_policy = eval_cmd->add_option(
+      "--policy", eval->policy, "a scripted baseline instead: hover, greedy or random (ssmc)");
+  from_checkpoint->excludes(from_policy);
+  eval_cmd->add_option("--scenario", eval->scenario,
+                       "scenario TOML of --policy (default scenario when absent)");
+  eval_cmd->add_option("--episodes", eval->episodes,
+                       "episodes per weight on the fixed evaluation seeds (default 10)");
+  eval_cmd
+      ->add_option("--report-weight", eval->report_tau_1,
+                   "tau_1 the returns are also scalarised with (default 0.5)")
+      ->check(CLI::Range(0.0, 1.0));
+  eval_cmd->add_option("--out", eval->out, "output folder (front.csv)")->required();
+  eval_cmd->add_flag("--trajectories", eval->trajectories,
                      "also write trajectory_K.csv of each evaluation episode (ssmc)");
   eval_cmd->callback([eval] {
-    run_evaluate(std::get<0>(*eval), std::get<1>(*eval), std::get<2>(*eval), std::get<3>(*eval));
+    if (eval->checkpoint.empty() && eval->policy.empty())
+      throw std::invalid_argument("ssmc evaluate: give --checkpoint DIR or --policy NAME");
+    run_evaluate(*eval);
   });
 
   // Other areas may add their own `bench` subcommands: share the parent.

@@ -61,8 +61,7 @@ SacAgent::SacAgent(const AgentConfig& config, std::size_t observation_size, std:
   condition_size_ = config_.weight_conditioned ? m : 0;
   const std::int64_t x = feature_size_ + condition_size_;
   actor_ = Mlp(MlpOptions{x, hidden, 2 * act});
-  q1_ = VectorCritic(x + act, hidden, m);
-  q2_ = VectorCritic(x + act, hidden, m);
+  q_ = EnsembleCritic(2, x + act, hidden, m);
   value_ = VectorCritic(x, hidden, m);
   value_target_ = VectorCritic(x, hidden, m);
   hard_update(*value_target_, *value_);
@@ -72,8 +71,8 @@ SacAgent::SacAgent(const AgentConfig& config, std::size_t observation_size, std:
   actor_optimizer_ = std::make_unique<torch::optim::Adam>(
       actor_->parameters(), torch::optim::AdamOptions(config_.actor_learning_rate));
   std::vector<torch::Tensor> critic_parameters;
-  for (auto* net : {&q1_, &q2_, &value_})
-    for (auto& p : (*net)->parameters()) critic_parameters.push_back(p);
+  for (auto& p : q_->parameters()) critic_parameters.push_back(p);
+  for (auto& p : value_->parameters()) critic_parameters.push_back(p);
   if (transformer_)
     for (auto& p : encoder_->parameters()) critic_parameters.push_back(p);
   critic_optimizer_ = std::make_unique<torch::optim::Adam>(
@@ -306,26 +305,26 @@ std::array<double, 3> SacAgent::gradient_step() {
   const torch::Tensor log_std = out[1].clamp(log_std_min, log_std_max);
   const TanhGaussianSample pi =
       tanh_gaussian_sample(out[0], log_std, standard_normal(out[0].sizes(), rng_));
-  const torch::Tensor q1_pi = q1_->forward({x_detached, pi.action});
-  const torch::Tensor q2_pi = q2_->forward({x_detached, pi.action});
+  // The critics enter as constants: the loss reaches the actor through the actions only.
+  const torch::Tensor q_pi = q_->forward({x_detached, pi.action}, /*frozen=*/true);  // [2, B, M]
   const torch::Tensor actor_loss =
-      (alpha * pi.log_prob - torch::min(scalarise(q1_pi, w), scalarise(q2_pi, w))).mean();
+      (alpha * pi.log_prob - std::get<0>(scalarise(q_pi, w).min(0))).mean();
   actor_optimizer_->zero_grad();
   actor_loss.backward();
   actor_optimizer_->step();
 
   // Critics: V towards min Q - alpha log pi (Eq. 23), Q towards r + gamma V-hat(s') (Eq. 22).
   const torch::Tensor log_prob = pi.log_prob.detach();
-  const torch::Tensor v_target = (torch::min(q1_pi, q2_pi) - alpha * log_prob).detach();
+  const torch::Tensor v_target = (std::get<0>(q_pi.detach().min(0)) - alpha * log_prob).detach();
   torch::Tensor q_target;
   {
     torch::NoGradGuard no_grad;
     q_target = batch.reward +
                config_.discount * (1.0 - batch.terminated) * value_target_->forward({x_next});
   }
+  // Per member 0.5 * mean over the batch of the squared error summed over objectives.
   const torch::Tensor critic_loss =
-      0.5 * (q1_->forward({x, batch.action}) - q_target).pow(2).sum(-1).mean() +
-      0.5 * (q2_->forward({x, batch.action}) - q_target).pow(2).sum(-1).mean() +
+      0.5 * (q_->forward({x, batch.action}) - q_target).pow(2).sum(-1).mean(-1).sum() +
       0.5 * (value_->forward({x}) - v_target).pow(2).sum(-1).mean();
   critic_optimizer_->zero_grad();
   critic_loss.backward();
@@ -360,8 +359,7 @@ void SacAgent::save(const std::filesystem::path& dir) const {
   m["weights"] = weights_;
   m["current_arm"] = current_arm_;
   w.add_module("actor", *actor_);
-  w.add_module("q1", *q1_);
-  w.add_module("q2", *q2_);
+  w.add_module("q", *q_);
   w.add_module("value", *value_);
   w.add_module("value_target", *value_target_);
   if (transformer_) {
@@ -392,8 +390,7 @@ void SacAgent::load(const std::filesystem::path& dir) {
   r.require("reward_size", reward_size_);
   r.require("weight_conditioned", config_.weight_conditioned);
   r.load_module("actor", *actor_);
-  r.load_module("q1", *q1_);
-  r.load_module("q2", *q2_);
+  r.load_module("q", *q_);
   r.load_module("value", *value_);
   r.load_module("value_target", *value_target_);
   if (transformer_) {

@@ -92,6 +92,7 @@ class SsmcEnv {
   bool started_ = false;
   std::vector<Eigen::Vector3d> uav_position_;
   std::vector<double> uav_power_dbm_, previous_forward_speed_mps_, transmit_energy_j_;
+  std::vector<Eigen::Vector3d> previous_velocity_mps_;
 };
 
 static_assert(Environment<SsmcEnv>);

@@ -28,6 +28,7 @@
 #include "ssmc/drl/observation_normaliser.hpp"
 #include "ssmc/drl/replay_buffer.hpp"
 #include "ssmc/drl/transformer_encoder.hpp"
+#include "ssmc/drl/ensemble_critic.hpp"
 #include "ssmc/drl/vector_critic.hpp"
 
 namespace ssmc::drl {
@@ -72,7 +73,8 @@ class SacAgent final : public Agent {
   std::int64_t feature_size_ = 0, condition_size_ = 0;
 
   Mlp actor_{nullptr};
-  VectorCritic q1_{nullptr}, q2_{nullptr}, value_{nullptr}, value_target_{nullptr};
+  EnsembleCritic q_{nullptr};  // the twin soft Q networks, [2, B, M]
+  VectorCritic value_{nullptr}, value_target_{nullptr};
   TransformerEncoder encoder_{nullptr}, encoder_target_{nullptr};
   torch::Tensor log_alpha_;
   std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_, alpha_optimizer_;
