@@ -121,6 +121,7 @@ class ExperimentReport {
     const auto hv = hypervolume(md);
     md += summary_table(hv);
     md += constraint_table();
+    md += return_table();
     md += latency_table();
     write_file(dir_ / "summary.md", md);
     write_summary_csv();
@@ -321,6 +322,30 @@ class ExperimentReport {
       }
     if (!any) return {};
     return md + "\nShare of slots in which each constraint was violated (MODEL.md §6).\n\n";
+  }
+
+  // The MDP's scalarised return (Eq. 19) of each played episode, the learners' objective; the deep
+  // RL rows add what their training cost.
+  std::string return_table() const {
+    std::string md =
+        "### Scalarised return\n\n| grid point | solver | runs | tau_1 | return | training steps "
+        "| training time (s) |\n|---|---|---:|---:|---:|---:|---:|\n";
+    bool any = false;
+    for (const auto& g : groups_)
+      for (const auto& [solver, runs] : by_solver(g)) {
+        const Stats ret = metric(runs, "scalarised_return");
+        if (ret.n == 0) continue;
+        any = true;
+        const Stats steps = metric(runs, "train_steps"), seconds = metric(runs, "train_s");
+        md +=
+            fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", g.label, solver, ret.n,
+                        number(metric(runs, "weight_tau_1").mean), mean_ci(ret),
+                        steps.n ? number(steps.mean) : "—", seconds.n ? number(seconds.mean) : "—");
+      }
+    if (!any) return {};
+    return md +
+           "\nSum over the episode's slots of (tau_1 R1 + (1 - tau_1) R2), Eq. 18-19 with the "
+           "penalties, on each run's own seed; mean ± 95 % half-width over seeds.\n\n";
   }
 
   std::string latency_table() const {
