@@ -165,6 +165,10 @@ void apply_environment_defaults(AgentConfig& config, const std::string& environm
     config.actor_learning_rate = 1e-3;
     config.critic_learning_rate = 1e-3;
   }
+  // On ssmc two gradient steps per environment step (the paper gives no update-to-data ratio):
+  // at 50 000 steps, seed 1, it lifted SAC's evaluation return from -69.4 to -44.7 and TransSAC's
+  // from -193 to -38 (docs/drl.md, "On the ssmc environment"); UTD 4 did no better than 2.
+  if (environment == "ssmc") config.gradient_steps = 2;
 }
 
 }  // namespace ssmc::drl

@@ -100,7 +100,7 @@ AgentConfig config_from_json(const nlohmann::json& json);
 
 // Environment-specific defaults applied before user overrides: on "pendulum" the discount of the
 // Gymnasium benchmark's standard settings (gamma 0.99, SpinningUp / Stable-Baselines3 zoo) and
-// LR 1e-3; on "ssmc" the paper's values stay.
+// LR 1e-3; on "ssmc" the paper's values stay, with two gradient steps per environment step.
 void apply_environment_defaults(AgentConfig& config, const std::string& environment);
 
 }  // namespace ssmc::drl
