@@ -29,6 +29,7 @@ import pandas as pd
 if "ipykernel" not in sys.modules:
     matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 from scipy import stats  # noqa: E402
 
 # Result store identity (experiments/include/ssmc/experiments/result_store.hpp).
@@ -52,7 +53,7 @@ SOLVER_COLOURS = {
     "transsac": "#d62728",
     "sac": "#ff7f0e",
     "td3": "#e377c2",
-    "ddpg": "#f7b6d2",
+    "ddpg": "#8e0152",
     "ppo": "#9467bd",
     "ipopt": "#1f77b4",
     "eps-ipopt": "#17becf",
@@ -425,6 +426,25 @@ def _quantity_label(quantity: str) -> str:
     return "average reward" if "reward" in quantity else quantity.replace("_", " ")
 
 
+def _clipped_band(b: pd.DataFrame, values) -> tuple:
+    """The 95 % interval of `band`, clipped to the range of the values it summarises: with a few
+    seeds the t interval of a penalised return reaches far past anything a run can score."""
+    return (np.maximum(b["mean"] - b.half, np.min(values)),
+            np.minimum(b["mean"] + b.half, np.max(values)))
+
+
+def _return_axis(ax, values) -> None:
+    """Returns span the penalised episodes (thousands below zero) and the good ones (tens): a
+    symmetric-log axis, linear within +-10, keeps both readable."""
+    values = np.asarray(values, dtype=float)
+    values = values[np.isfinite(values)]
+    if len(values) and values.min() < -100:
+        ax.set_yscale("symlog", linthresh=10)
+        ax.yaxis.set_major_locator(
+            matplotlib.ticker.SymmetricalLogLocator(base=10, linthresh=10, subs=[1, 2, 5]))
+        ax.yaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda v, _: f"{v:g}"))
+
+
 def hyperparameter_figure(study: Study):
     """Paper fig:compare2: reward curves of TransSAC for LR, neurons and UR, one panel each."""
     data = reward_curves(study)
@@ -445,11 +465,13 @@ def hyperparameter_figure(study: Study):
             c = cmap(j / max(1, len(values) - 1) * 0.9)
             value = float(solver.split("=")[-1].rstrip("]"))
             ax.plot(b.episode, b["mean"], color=c, label=_grid_value_label(key, value))
-            ax.fill_between(b.episode, b["mean"] - b.half, b["mean"] + b.half, color=c,
-                            alpha=0.2, lw=0)
+            lo, hi = _clipped_band(b, d.value)
+            ax.fill_between(b.episode, lo, hi, color=c, alpha=0.2, lw=0)
         ax.set_xlabel("training episode")
         ax.set_title(f"({labels[k]}) {PARAMETER_LABELS[key]}")
         _legend(ax, loc="lower right")
+    if data.quantity.iloc[0].endswith("return"):
+        _return_axis(axes[0], data.value)
     axes[0].set_ylabel(_quantity_label(data.quantity.iloc[0]))
     fig.tight_layout()
     return fig
@@ -546,9 +568,11 @@ def convergence_figure(study: Study):
             continue
         b = band(d, "episode", "value")
         ax.plot(b.episode, b["mean"], color=colour(solver), label=solver)
-        ax.fill_between(b.episode, b["mean"] - b.half, b["mean"] + b.half, color=colour(solver),
-                        alpha=0.2, lw=0)
+        lo, hi = _clipped_band(b, d.value)
+        ax.fill_between(b.episode, lo, hi, color=colour(solver), alpha=0.2, lw=0)
     ax.set_xlabel("training episode")
+    if data.quantity.iloc[0].endswith("return"):
+        _return_axis(ax, data.value)
     ax.set_ylabel(_quantity_label(data.quantity.iloc[0]))
     _legend(ax)
     fig.tight_layout()
