@@ -95,7 +95,9 @@ def fast_study(args, study: str) -> pathlib.Path:
     solvers are left out: one Ipopt or SLSQP cell takes minutes even with the quick budget."""
     spec = tomllib.loads((args.source / "experiments/studies" / f"{study}.toml").read_text())
     quick = spec.pop("quick", {})
-    spec.pop("budget", None)
+    # The quick budget over the full one, as `ssmc sweep --quick` applies them (the deep-RL cells
+    # would otherwise train for the full budget's episodes).
+    spec["budget"] = merge(spec.pop("budget", {}), quick.get("budget", {}))
     spec["seeds"] = quick.get("seeds", spec["seeds"])
     if "grid" in quick:
         spec["grid"] = merge(spec.get("grid", {}), quick["grid"])
@@ -112,8 +114,9 @@ def fast_study(args, study: str) -> pathlib.Path:
 
 def sweep(args, study: str, db: pathlib.Path) -> None:
     started = time.time()
-    # --jobs 1: MUMPS (under Ipopt) is not thread-safe; harmless for the fast solvers kept here.
-    r = run([args.ssmc, "sweep", fast_study(args, study), "--db", db, "--silent", "--jobs", "1"])
+    # Two workers, as the main job on this 2-core machine; the Ipopt cells that could not share a
+    # process are not among the solvers kept here.
+    r = run([args.ssmc, "sweep", fast_study(args, study), "--db", db, "--silent", "--jobs", "2"])
     print(r.stdout.strip(), f"({time.time() - started:.1f} s)")
     if r.returncode != 0:
         print(r.stderr[-3000:])
