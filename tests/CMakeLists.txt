@@ -8,7 +8,23 @@ function(ssmc_add_test_executable name)
     SSMC_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
     SSMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SSMC_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
-  catch_discover_tests(${name} PROPERTIES LABELS "${name}" DISCOVERY_TIMEOUT 60)
+  # Catch tests tagged [slow] are labelled NAME_slow, which `ctest -L slow` and `-L NAME` both match
+  # (labels are regular expressions there; one label, as Catch.cmake cannot pass a list).
+  set(has_slow FALSE)
+  foreach(source ${ARG_SOURCES})
+    get_filename_component(path ${source} ABSOLUTE BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+    file(READ ${path} text)
+    string(FIND "${text}" "[slow]" at)
+    if(NOT at EQUAL -1)
+      set(has_slow TRUE)
+    endif()
+  endforeach()
+  if(has_slow)
+    catch_discover_tests(${name} TEST_SPEC "~[slow]" PROPERTIES LABELS "${name}")
+    catch_discover_tests(${name} TEST_SPEC "[slow]" PROPERTIES LABELS "${name}_slow")
+  else()
+    catch_discover_tests(${name} PROPERTIES LABELS "${name}")
+  endif()
 endfunction()
 
 foreach(area core pareto solvers drl experiments notebooks)
