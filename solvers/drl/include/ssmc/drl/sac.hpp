@@ -23,12 +23,12 @@
 
 #include "ssmc/drl/agent.hpp"
 #include "ssmc/drl/agent_config.hpp"
+#include "ssmc/drl/ensemble_critic.hpp"
 #include "ssmc/drl/mab.hpp"
 #include "ssmc/drl/mlp.hpp"
 #include "ssmc/drl/observation_normaliser.hpp"
 #include "ssmc/drl/replay_buffer.hpp"
 #include "ssmc/drl/transformer_encoder.hpp"
-#include "ssmc/drl/ensemble_critic.hpp"
 #include "ssmc/drl/vector_critic.hpp"
 
 namespace ssmc::drl {
