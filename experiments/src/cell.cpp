@@ -147,6 +147,9 @@ std::vector<Cell> expand_cells(const Study& study, std::vector<std::string>* ski
             fmt::format("{}\n{}\n{}\n{}", cell.experiment, parameters_hash, cell.solver, seed));
         if (!keys.insert(cell.key).second)
           throw std::logic_error("two cells of " + source + " share the key " + cell.key);
+        // Seed-independent option checks, once per grid point and variant.
+        if (seed == study.seeds.front())
+          if (const CellKind& kind = find_cell_kind(cell.kind); kind.check) kind.check(cell);
         cells.push_back(std::move(cell));
       }
   }

@@ -111,8 +111,8 @@ std::vector<CellKind> make_registry() {
       "deep-RL agent trained on the environment of the grid point, then played on the cell's "
       "seed";
 #if SSMC_EXPERIMENTS_WITH_DRL
-  kinds.push_back(
-      {"drl", drl_description, drl_options, "", detail::drl_algorithm_names, detail::run_drl_cell});
+  kinds.push_back({"drl", drl_description, drl_options, "", detail::drl_algorithm_names,
+                   detail::run_drl_cell, detail::check_drl_cell});
 #else
   kinds.push_back(
       {"drl", drl_description, drl_options, "built without ssmc::drl (LibTorch)", {}, {}});

@@ -62,11 +62,17 @@ drl::AgentConfig agent_config(const Cell& cell) {
           fmt::format("{}: solver '{}': option agent = {} must be a table of key = value",
                       cell.experiment, cell.solver, it->dump()));
     for (auto field = it->begin(); field != it->end(); ++field) {
+      const std::string value = json_scalar_text(field.value());
       try {
-        drl::apply_override(config, field.key() + "=" + json_scalar_text(field.value()));
+        drl::apply_override(config, field.key() + "=" + value);
       } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument(fmt::format("{}: solver '{}': option agent: {}",
-                                                cell.experiment, cell.solver, e.what()));
+        // apply_override speaks of the CLI's --set; here the option is the study's.
+        std::string why = e.what();
+        if (why.rfind("--set ", 0) == 0 && why.find(": ") != std::string::npos)
+          why = why.substr(why.find(": ") + 2);
+        throw std::invalid_argument(fmt::format("{}: solver '{}': option agent.{} = {}: {}",
+                                                cell.experiment, cell.solver, field.key(), value,
+                                                why));
       }
     }
   }
@@ -88,8 +94,7 @@ std::vector<std::string> drl_algorithm_names() {
   return drl::algorithm_names();
 }
 
-CellResult run_drl_cell(const Cell& cell) {
-  drl::pin_threads();
+DrlCellOptions cell_options(const Cell& cell) {
   DrlCellOptions options;
   read_option(cell, "episodes", options.episodes);
   read_option(cell, "evaluation_every", options.evaluation_every);
@@ -100,7 +105,23 @@ CellResult run_drl_cell(const Cell& cell) {
     if (value == 0)
       throw std::invalid_argument(fmt::format("{}: solver '{}': option {} = 0: must be >= 1",
                                               cell.experiment, cell.solver, key));
+  return options;
+}
 
+void check_drl_cell(const Cell& cell) {
+  cell_options(cell);
+  const drl::AgentConfig config = agent_config(cell);
+  try {
+    config.validate();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(
+        fmt::format("{}: solver '{}': {}", cell.experiment, cell.solver, e.what()));
+  }
+}
+
+CellResult run_drl_cell(const Cell& cell) {
+  drl::pin_threads();
+  const DrlCellOptions options = cell_options(cell);
   const drl::AgentConfig config = agent_config(cell);
   auto env = drl::make_ssmc_training_environment(cell.scenario);
   if (env->reward_size() != 2)

@@ -95,31 +95,24 @@ TEST_CASE("drl cells store curves, evaluations, a front and the played trajector
   CHECK(canonical_dump(dir / "one.db") == canonical_dump(dir / "two.db"));
 }
 
-TEST_CASE("drl cell options are checked: unknown algorithm, agent key and bad weight",
-          "[drl_cell]") {
-  auto with = [](const std::string& solver) {
-    return "name = \"bad\"\nseeds = [1]\n[budget]\nepisodes = 1\n[[solver]]\nkind = \"drl\"\n" +
-           solver;
+TEST_CASE("drl cell options are checked before any cell runs", "[drl_cell]") {
+  auto cells_of = [](const std::string& solver) {
+    return expand_cells(parse_study(
+        "name = \"bad\"\nseeds = [1]\n[budget]\nepisodes = 1\n[[solver]]\nkind = \"drl\"\n" +
+            solver,
+        "bad.toml", false));
   };
-  CHECK_THROWS_WITH(expand_cells(parse_study(with("name = \"a2c\"\n"), "bad.toml", false)),
-                    Catch::Contains("a2c"));
-  TempDir dir("drl-cell-bad");
-  // The one run of `solver` fails; its error as the store keeps it.
-  auto error_of = [&](const std::string& solver, const std::string& db_name) {
-    SweepOptions options;
-    options.jobs = 1;
-    const SweepSummary summary =
-        run_sweep(parse_study(with(solver), "bad.toml", false), dir / db_name, options);
-    CHECK(summary.failed == 1);
-    detail::Connection db(dir / db_name, SQLITE_OPEN_READONLY);
-    auto st = db.prepare("SELECT error FROM runs");
-    REQUIRE(st.step());
-    return st.text(0);
-  };
-  CHECK_THAT(error_of("name = \"sac\"\n[solver.options]\nagent = { warmup = 3 }\n", "a.db"),
-             Catch::Contains("agent") && Catch::Contains("warmup"));
-  CHECK_THAT(error_of("name = \"sac\"\n[solver.options]\nweight = 1.5\n", "b.db"),
-             Catch::Contains("weight = 1.5") && Catch::Contains("[0, 1]"));
+  CHECK_THROWS_WITH(cells_of("name = \"a2c\"\n"), Catch::Contains("a2c"));
+  CHECK_THROWS_WITH(
+      cells_of("name = \"sac\"\n[solver.options]\nagent = { warmup = 3 }\n"),
+      Catch::Contains("option agent.warmup = 3") && Catch::Contains("unknown agent parameter"));
+  CHECK_THROWS_WITH(cells_of("name = \"sac\"\n[solver.options]\nagent = { batch_size = 0 }\n"),
+                    Catch::Contains("batch_size") && Catch::Contains("solver 'sac'"));
+  CHECK_THROWS_WITH(cells_of("name = \"sac\"\n[solver.options]\nweight = 1.5\n"),
+                    Catch::Contains("weight = 1.5") && Catch::Contains("[0, 1]"));
+  CHECK_THROWS_WITH(cells_of("name = \"sac\"\n[solver.options]\nepisodes = 0\n"),
+                    Catch::Contains("episodes = 0"));
+  CHECK(cells_of("name = \"sac\"\n").size() == 1);
 }
 
 TEST_CASE("agent tables of the budget and of a solver merge key by key", "[drl_cell]") {

@@ -23,6 +23,9 @@ struct CellKind {
   std::string unavailable;
   std::function<std::vector<std::string>()> names;  // valid solver names of the kind
   std::function<CellResult(const Cell&)> run;
+  // Optional: throws std::invalid_argument for options the kind cannot run, so expand_cells
+  // refuses them before the first cell starts (empty: the options are read when a cell runs).
+  std::function<void(const Cell&)> check;
 };
 
 const std::vector<CellKind>& cell_kinds();

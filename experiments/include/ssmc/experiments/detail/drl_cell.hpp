@@ -24,5 +24,8 @@ std::vector<std::string> drl_algorithm_names();
 //                   ..., 1 and the front holds every point;
 //   trajectory    — the played episode at the reporting weight.
 CellResult run_drl_cell(const Cell& cell);
+// The options of a drl cell as the cell would read them (std::invalid_argument naming the option);
+// the sweep calls it for every variant before any cell runs.
+void check_drl_cell(const Cell& cell);
 
 }  // namespace ssmc::experiments::detail
