@@ -124,24 +124,29 @@ Loaded load_trained(const fs::path& checkpoint) {
   return l;
 }
 
-// Plays the agent on each evaluation seed through ssmc::run_episode and writes
-// trajectory_<k>.csv (the layout of `ssmc simulate`) with the episode's constraint counts.
-void write_trajectories(Agent& agent, const nlohmann::json& state,
-                        const std::vector<std::uint64_t>& seeds, const fs::path& out) {
-  const std::string scenario_path = state.value("scenario", std::string());
-  const Scenario scenario =
-      scenario_path.empty() ? default_scenario() : load_scenario(scenario_path);
+Scenario scenario_at(const std::string& path) {
+  return path.empty() ? default_scenario() : load_scenario(path);
+}
+
+// Plays `policy` on each seed through ssmc::run_episode. With `trajectories`, writes
+// trajectory_<k>.csv (the layout of `ssmc simulate`) there and prints the episode's constraint
+// counts.
+std::vector<EpisodeResult> play_on_seeds(const Scenario& scenario, Policy& policy,
+                                         const std::vector<std::uint64_t>& seeds,
+                                         const fs::path* trajectories) {
   env::SsmcEnv env(scenario);
-  AgentPolicy policy(agent);
+  std::vector<EpisodeResult> episodes;
   for (std::size_t k = 0; k < seeds.size(); ++k) {
-    const EpisodeResult e = run_episode(env, policy, seeds[k]);
-    const fs::path file = out / fmt::format("trajectory_{}.csv", k);
+    const EpisodeResult& e = episodes.emplace_back(run_episode(env, policy, seeds[k]));
+    if (!trajectories) continue;
+    const fs::path file = *trajectories / fmt::format("trajectory_{}.csv", k);
     write_file_atomically(file, trajectory_csv(e, reference_rates(scenario, seeds[k])));
     std::cout << fmt::format(
         "{}: f1 {:.4g} bit/s/Hz, f2 {:.4g} J, C6 {} / C7 {} / out of region {} of {} slots\n",
         file.string(), e.f1_secrecy_bps_hz, e.f2_energy_j, e.c6_violations, e.c7_violations,
         e.out_of_region_slots, e.slots.size());
   }
+  return episodes;
 }
 
 struct EvaluateArguments {
@@ -154,25 +159,22 @@ struct EvaluateArguments {
 // A scripted policy of ssmc::make_policy on the trainer's evaluation seeds, reported as agents
 // are: the baseline rows of a learning comparison.
 void run_evaluate_policy(const EvaluateArguments& a) {
-  const Scenario scenario = a.scenario.empty() ? default_scenario() : load_scenario(a.scenario);
+  const Scenario scenario = scenario_at(a.scenario);
   const std::vector<double> reporting = two_objective_weights(a.report_tau_1);
   const auto seeds = evaluation_seeds(a.episodes);
-  std::vector<double> reward_sum(2, 0.0);
-  double f1 = 0.0, f2 = 0.0, violated = 0.0, slots = 0.0;
-  env::SsmcEnv env(scenario);
   const std::unique_ptr<Policy> policy = make_policy(a.policy);
   fs::create_directories(a.out);
-  for (std::size_t k = 0; k < seeds.size(); ++k) {
-    const EpisodeResult e = run_episode(env, *policy, seeds[k]);
+  const fs::path out(a.out);
+  std::vector<double> reward_sum(2, 0.0);
+  double f1 = 0.0, f2 = 0.0, violated = 0.0, slots = 0.0;
+  for (const EpisodeResult& e :
+       play_on_seeds(scenario, *policy, seeds, a.trajectories ? &out : nullptr)) {
     for (std::size_t m = 0; m < 2; ++m) reward_sum[m] += e.reward_sum[m] / double(seeds.size());
     f1 += e.f1_secrecy_bps_hz / double(seeds.size());
     f2 += e.f2_energy_j / double(seeds.size());
     for (const auto& slot : e.slots)
       violated += slot.c5_violated || slot.c6_violated || slot.c7_violated || slot.out_of_region;
     slots += double(e.slots.size());
-    if (a.trajectories)
-      write_file_atomically(fs::path(a.out) / fmt::format("trajectory_{}.csv", k),
-                            trajectory_csv(e, reference_rates(scenario, seeds[k])));
   }
   pareto::Front front = pareto::make_ssmc_front();
   pareto::FrontPoint p;
@@ -246,7 +248,9 @@ void run_evaluate(const EvaluateArguments& a) {
   std::cout << "front written to " << (fs::path(out) / "front.csv").string() << "\n";
   if (a.trajectories) {
     if (!ssmc) throw std::invalid_argument("--trajectories needs an agent trained on --env ssmc");
-    write_trajectories(*l.agent, l.state, seeds, out);
+    AgentPolicy policy(*l.agent);
+    const fs::path dir(out);
+    play_on_seeds(scenario_at(l.state.value("scenario", std::string())), policy, seeds, &dir);
   }
 }
 
