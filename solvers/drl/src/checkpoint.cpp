@@ -204,6 +204,19 @@ void CheckpointReader::load_optimizer(const std::string& name, torch::optim::Opt
     throw std::invalid_argument("checkpoint " + dir_.string() + ": optimiser " + name +
                                 " does not fit (" + e.what_without_backtrace() + ")");
   }
+  // LibTorch's loader matches states to parameters by position only; a moment estimate of
+  // another shape would fail at the next step with a message naming no file.
+  for (const auto& group : optimizer.param_groups())
+    for (const auto& p : group.params()) {
+      const auto found = optimizer.state().find(c10::guts::to_string(p.unsafeGetTensorImpl()));
+      if (found == optimizer.state().end()) continue;
+      const auto* adam = dynamic_cast<const torch::optim::AdamParamState*>(found->second.get());
+      if (adam != nullptr && adam->exp_avg().defined() &&
+          !adam->exp_avg().sizes().equals(p.sizes()))
+        throw std::invalid_argument(fmt::format(
+            "checkpoint {}: optimiser {} holds a state of {} values for a parameter of {}",
+            dir_.string(), name, adam->exp_avg().numel(), p.numel()));
+    }
 }
 
 torch::Tensor CheckpointReader::tensor(const std::string& name) {

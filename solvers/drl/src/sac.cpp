@@ -65,21 +65,26 @@ SacAgent::SacAgent(const AgentConfig& config, std::size_t observation_size, std:
   value_ = VectorCritic(x, hidden, m);
   value_target_ = VectorCritic(x, hidden, m);
   hard_update(*value_target_, *value_);
-  log_alpha_ = torch::full({1}, std::log(config_.alpha)).requires_grad_(true);
+  log_alpha_ = std::log(config_.alpha);
   target_entropy_ = config_.target_entropy_per_action * double(action_size);
 
-  actor_optimizer_ = std::make_unique<torch::optim::Adam>(
-      actor_->parameters(), torch::optim::AdamOptions(config_.actor_learning_rate));
-  std::vector<torch::Tensor> critic_parameters;
-  for (auto& p : q_->parameters()) critic_parameters.push_back(p);
-  for (auto& p : value_->parameters()) critic_parameters.push_back(p);
-  if (transformer_)
-    for (auto& p : encoder_->parameters()) critic_parameters.push_back(p);
-  critic_optimizer_ = std::make_unique<torch::optim::Adam>(
-      critic_parameters, torch::optim::AdamOptions(config_.critic_learning_rate));
-  alpha_optimizer_ =
-      std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{log_alpha_},
+  std::vector<std::vector<torch::Tensor>> critics{value_->parameters()},
+      targets{value_target_->parameters()};
+  if (transformer_) {
+    critics.push_back(encoder_->parameters());
+    targets.push_back(encoder_target_->parameters());
+  }
+  critics.push_back(q_->parameters());
+  actor_parameters_ = FlatParameters({actor_->parameters()});
+  critic_parameters_ = FlatParameters(critics);
+  target_parameters_ = FlatParameters(targets);
+  actor_optimizer_ =
+      std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{actor_parameters_.leaf()},
                                            torch::optim::AdamOptions(config_.actor_learning_rate));
+  critic_optimizer_ =
+      std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{critic_parameters_.leaf()},
+                                           torch::optim::AdamOptions(config_.critic_learning_rate));
+  alpha_optimizer_.learning_rate = config_.actor_learning_rate;
 
   // The MAB scheme chooses between weight vectors, so it needs several objectives; with one
   // objective (Pendulum) and with weight-conditioned training it is off.
@@ -252,7 +257,7 @@ void SacAgent::set_weights(std::span<const double> weights) {
 }
 
 double SacAgent::alpha() const {
-  return std::exp(log_alpha_.item<double>());
+  return std::exp(log_alpha_);
 }
 
 UpdateStats SacAgent::maybe_update(std::uint64_t env_step) {
@@ -298,7 +303,7 @@ std::array<double, 3> SacAgent::gradient_step() {
     w = to_tensor(weights_);
   }
   const torch::Tensor x_detached = x.detach();
-  const torch::Tensor alpha = log_alpha_.exp().detach();
+  const double alpha = std::exp(log_alpha_);
 
   // Policy (Eq. 24), on the critics before this step's update.
   const auto out = actor_->forward(x_detached).chunk(2, -1);
@@ -309,7 +314,7 @@ std::array<double, 3> SacAgent::gradient_step() {
   const torch::Tensor q_pi = q_->forward({x_detached, pi.action}, /*frozen=*/true);  // [2, B, M]
   const torch::Tensor actor_loss =
       (alpha * pi.log_prob - std::get<0>(scalarise(q_pi, w).min(0))).mean();
-  actor_optimizer_->zero_grad();
+  actor_parameters_.zero_grad();
   actor_loss.backward();
   actor_optimizer_->step();
 
@@ -326,21 +331,22 @@ std::array<double, 3> SacAgent::gradient_step() {
   const torch::Tensor critic_loss =
       0.5 * (q_->forward({x, batch.action}) - q_target).pow(2).sum(-1).mean(-1).sum() +
       0.5 * (value_->forward({x}) - v_target).pow(2).sum(-1).mean();
-  critic_optimizer_->zero_grad();
+  critic_parameters_.zero_grad();
   critic_loss.backward();
   critic_optimizer_->step();
 
   double alpha_loss_value = 0.0;
   if (config_.alpha_auto) {
-    const torch::Tensor alpha_loss = -(log_alpha_ * (log_prob + target_entropy_)).mean();
-    alpha_optimizer_->zero_grad();
-    alpha_loss.backward();
-    alpha_optimizer_->step();
-    alpha_loss_value = alpha_loss.item<double>();
+    // Loss -log(alpha) (mean log pi + target entropy); its gradient needs no autograd.
+    const double entropy_gap = log_prob.mean().item<double>() + target_entropy_;
+    alpha_loss_value = -log_alpha_ * entropy_gap;
+    alpha_optimizer_.step(log_alpha_, -entropy_gap);
   }
 
-  soft_update(*value_target_, *value_, config_.soft_update);
-  if (transformer_) soft_update(*encoder_target_, *encoder_, config_.soft_update);
+  // V-hat and the target encoder: the first groups of the critics' range (the encoder's
+  // positional table is a constant buffer, equal in both since the hard update).
+  soft_update(target_parameters_.data(), critic_parameters_.groups(0, transformer_ ? 1 : 0),
+              config_.soft_update);
   ++gradient_steps_;
   return {critic_loss.item<double>(), actor_loss.item<double>(), alpha_loss_value};
 }
@@ -368,8 +374,11 @@ void SacAgent::save(const std::filesystem::path& dir) const {
   }
   w.add_optimizer("actor", *actor_optimizer_);
   w.add_optimizer("critic", *critic_optimizer_);
-  w.add_optimizer("alpha", *alpha_optimizer_);
-  w.add_tensor("log_alpha", log_alpha_);
+  // log(alpha) and its Adam state: {log_alpha, first moment, second moment, steps}.
+  w.add_tensor("alpha",
+               torch::tensor({log_alpha_, alpha_optimizer_.first_moment,
+                              alpha_optimizer_.second_moment, double(alpha_optimizer_.steps)},
+                             torch::kFloat64));
   std::ostringstream buffer, normaliser, mab;
   buffer_.write(buffer);
   normaliser_.write(normaliser);
@@ -399,13 +408,17 @@ void SacAgent::load(const std::filesystem::path& dir) {
   }
   r.load_optimizer("actor", *actor_optimizer_);
   r.load_optimizer("critic", *critic_optimizer_);
-  r.load_optimizer("alpha", *alpha_optimizer_);
   {
-    torch::NoGradGuard no_grad;
-    const torch::Tensor stored = r.tensor("log_alpha");
-    if (!stored.sizes().equals(log_alpha_.sizes()))
-      throw std::invalid_argument("checkpoint " + dir.string() + ": log_alpha has the wrong shape");
-    log_alpha_.copy_(stored);
+    const torch::Tensor stored = r.tensor("alpha");
+    if (stored.numel() != 4 || stored.scalar_type() != torch::kFloat64)
+      throw std::invalid_argument("checkpoint " + dir.string() +
+                                  ": tensor alpha must hold 4 float64 values (log alpha and its "
+                                  "Adam state)");
+    const double* v = stored.data_ptr<double>();
+    log_alpha_ = v[0];
+    alpha_optimizer_.first_moment = v[1];
+    alpha_optimizer_.second_moment = v[2];
+    alpha_optimizer_.steps = static_cast<std::int64_t>(v[3]);
   }
   std::istringstream buffer(r.blob("replay_buffer")), normaliser(r.blob("normaliser"));
   buffer_.read(buffer);

@@ -18,8 +18,16 @@ torch::Tensor tanh_gaussian_log_prob(const torch::Tensor& u, const torch::Tensor
 
 TanhGaussianSample tanh_gaussian_sample(const torch::Tensor& mean, const torch::Tensor& log_std,
                                         const torch::Tensor& noise) {
-  const torch::Tensor u = mean + torch::exp(log_std) * noise;
-  return {torch::tanh(u), tanh_gaussian_log_prob(u, mean, log_std)};
+  const torch::Tensor u = torch::addcmul(mean, torch::exp(log_std), noise);
+  // The same sum as tanh_gaussian_log_prob, with (u - mean) / sigma written as the noise it is:
+  // sum [-noise^2 / 2 - log(2 pi) / 2 - 2 log 2 - log_std + 2 (u + softplus(-2u))]. Fewer
+  // operations, and the gradient is the same (that of z = noise is zero either way).
+  const torch::Tensor constant = noise.square().mul_(-0.5).sub_(
+      0.5 * std::log(2.0 * std::numbers::pi) + 2.0 * std::numbers::ln2);
+  const torch::Tensor log_prob =
+      torch::add(constant - log_std, u + torch::nn::functional::softplus(-2.0 * u), 2.0)
+          .sum(-1, /*keepdim=*/true);
+  return {torch::tanh(u), log_prob};
 }
 
 torch::Tensor standard_normal(at::IntArrayRef shape, Rng& rng) {

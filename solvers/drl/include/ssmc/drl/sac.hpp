@@ -24,10 +24,12 @@
 #include "ssmc/drl/agent.hpp"
 #include "ssmc/drl/agent_config.hpp"
 #include "ssmc/drl/ensemble_critic.hpp"
+#include "ssmc/drl/flat_parameters.hpp"
 #include "ssmc/drl/mab.hpp"
 #include "ssmc/drl/mlp.hpp"
 #include "ssmc/drl/observation_normaliser.hpp"
 #include "ssmc/drl/replay_buffer.hpp"
+#include "ssmc/drl/scalar_adam.hpp"
 #include "ssmc/drl/transformer_encoder.hpp"
 #include "ssmc/drl/vector_critic.hpp"
 
@@ -76,8 +78,11 @@ class SacAgent final : public Agent {
   EnsembleCritic q_{nullptr};  // the twin soft Q networks, [2, B, M]
   VectorCritic value_{nullptr}, value_target_{nullptr};
   TransformerEncoder encoder_{nullptr}, encoder_target_{nullptr};
-  torch::Tensor log_alpha_;
-  std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_, alpha_optimizer_;
+  double log_alpha_ = 0.0;
+  ScalarAdam alpha_optimizer_;
+  // Actor; critics as (V, encoder, Q) so V and the encoder are one range; their targets.
+  FlatParameters actor_parameters_, critic_parameters_, target_parameters_;
+  std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_;
   double target_entropy_ = 0.0;
 
   ReplayBuffer buffer_;
