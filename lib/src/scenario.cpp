@@ -119,6 +119,10 @@ void RewardParameters::describe(FieldList& f) {
             0.0, 1.0)
       .real("out_of_region_energy_factor", out_of_region_energy_factor, "ϱ2 when k[t] = 0 (>= 1)",
             1.0)
+      .real("out_of_region_ramp", out_of_region_ramp,
+            "overshoot / largest move per slot at which ϱ1, ϱ2 apply in full, in proportion "
+            "below; 0 = any clipped move (MODEL.md §7 literal); docs/environment.md",
+            0.0, 1.0)
       .flag("paper_literal", paper_literal,
             "Eq. 18 exactly as printed (a violation can raise the energy reward); MODEL.md §7")
       .real("discount", discount, "γ (Table II)", 0.0, 1.0);

@@ -77,6 +77,39 @@ TEST_CASE("environment: moves out of the region are clipped and flagged", "[env]
   CHECK(inside.info.uav_position[0].x() == Approx(70.0));
 }
 
+TEST_CASE("environment: region penalties graded by the overshoot, or in full at ramp 0", "[env]") {
+  ssmc::Scenario s = ssmc::default_scenario();
+  s.uavs[0].random_start = false;
+  s.uavs[0].x_m = 75.0;
+  s.uavs[0].y_m = 40.0;
+  s.uavs[0].z_m = 68.0;
+  ssmc::Scenario free = s;
+  free.reward.out_of_region_secrecy_factor = free.reward.out_of_region_energy_factor = 1.0;
+  // +20 m north from x 75 overshoots by 15 m of 20, +5 m up from z 68 by 3 m of 5: 0.75.
+  const std::vector<double> push{1.0, 0.0, 1.0, 0.0};
+  for (const double ramp : {1.0, 0.5, 0.0}) {
+    s.reward.out_of_region_ramp = ramp;
+    SsmcEnv env(s), reference(free);
+    env.reset(1);
+    reference.reset(1);
+    const auto step = env.step(push);
+    const auto unpenalised = reference.step(push);
+    const double severity = ramp == 1.0 ? 0.75 : 1.0;
+    CHECK(step.info.out_of_region_severity == Approx(severity));
+    CHECK(step.reward[0] == Approx(unpenalised.reward[0] * (1.0 - 0.9 * severity)));
+    CHECK(step.reward[1] == Approx(unpenalised.reward[1] * (1.0 + 9.0 * severity)));
+  }
+  // A small push: 1 m over the north edge from x 79 (0.05 of the 20 m move).
+  CHECK(ssmc::default_scenario().reward.out_of_region_ramp == 0.0);  // MODEL.md's flag
+  s.reward.out_of_region_ramp = 1.0;
+  s.uavs[0].x_m = 79.0;
+  SsmcEnv env(s);
+  env.reset(1);
+  const auto step = env.step(std::vector<double>{0.1, 0.0, 0.0, 0.0});
+  CHECK(step.info.out_of_region);
+  CHECK(step.info.out_of_region_severity == Approx(0.05));
+}
+
 TEST_CASE("environment: the action's displacement stays within the speed limits", "[env]") {
   SsmcEnv env(ssmc::default_scenario());
   ssmc::Rng rng(8);

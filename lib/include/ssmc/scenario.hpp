@@ -120,6 +120,11 @@ struct RewardParameters {                     // Eq. 18, MODEL.md §7
   double c7_penalty = 0.1;                    // W_2 when C7 is violated
   double out_of_region_secrecy_factor = 0.1;  // ϱ1 when k[t] = 0
   double out_of_region_energy_factor = 10.0;  // ϱ2 when k[t] = 0
+  // Grading of ϱ1, ϱ2 by how far a clipped move pushed outside (docs/environment.md): the
+  // factors apply in full when the overshoot reaches this share of the largest move per slot on
+  // its axis, in proportion below it. 0 (and paper_literal): any clipped move gets them in full
+  // (MODEL.md §7).
+  double out_of_region_ramp = 0.0;
   // Eq. 18 as printed multiplies both terms by the penalties, so a violation can *raise* the
   // energy reward. Off by default (MODEL.md §7); on reproduces the paper literally.
   bool paper_literal = false;

@@ -133,7 +133,18 @@ SsmcStep SsmcEnv::step(std::span<const double> action) {
     const Eigen::Vector3d clipped(std::clamp(wanted.x(), reg.x_min_m, reg.x_max_m),
                                   std::clamp(wanted.y(), reg.y_min_m, reg.y_max_m),
                                   std::clamp(wanted.z(), reg.z_min_m, reg.z_max_m));
-    const bool outside = (clipped - wanted).cwiseAbs().maxCoeff() > 0.0;
+    const Eigen::Vector3d overshoot = (clipped - wanted).cwiseAbs();
+    const bool outside = overshoot.maxCoeff() > 0.0;
+    if (outside) {
+      const double ramp = s.reward.out_of_region_ramp;
+      const double horizontal = s.uav.max_horizontal_speed_mps * s.time.slot_s;
+      const double vertical = s.uav.max_vertical_speed_mps * s.time.slot_s;
+      const double share = std::max(
+          {overshoot.x() / horizontal, overshoot.y() / horizontal, overshoot.z() / vertical});
+      info.out_of_region_severity =
+          std::max(info.out_of_region_severity,
+                   ramp > 0.0 && !s.reward.paper_literal ? std::min(1.0, share / ramp) : 1.0);
+    }
     const Eigen::Vector3d d = clipped - uav_position_[u];
     const SlotMotion motion{d.x(), d.y(), d.z()};
     const double energy =
@@ -199,8 +210,9 @@ SsmcStep SsmcEnv::step(std::span<const double> action) {
   const auto& rw = s.reward;
   const double w_c =
       (info.c6_violated ? rw.c6_penalty : 1.0) * (info.c7_violated ? rw.c7_penalty : 1.0);
-  const double k_secrecy = info.out_of_region ? rw.out_of_region_secrecy_factor : 1.0;
-  const double k_energy = info.out_of_region ? rw.out_of_region_energy_factor : 1.0;
+  const double severity = info.out_of_region_severity;
+  const double k_secrecy = 1.0 - (1.0 - rw.out_of_region_secrecy_factor) * severity;
+  const double k_energy = 1.0 + (rw.out_of_region_energy_factor - 1.0) * severity;
   const double r1 = rw.secrecy_scale * w_c * k_secrecy * info.secrecy_rate_bps_hz;
   double r2;
   if (rw.paper_literal) {

@@ -44,6 +44,9 @@ struct SlotInfo {
   std::vector<double> c5_margin_j;                 // E_0 - sum of P_U Δt so far, per UAV
   bool c6_violated = false, c7_violated = false, c5_violated = false;
   bool out_of_region = false;  // k[t] = 0
+  // Share of the region penalties applied, in [0, 1]: 1 when out_of_region and the reward's
+  // out_of_region_ramp is 0, else the largest overshoot / (ramp x largest move), capped at 1.
+  double out_of_region_severity = 0.0;
   std::array<double, 2> reward{0.0, 0.0};
 };
 
