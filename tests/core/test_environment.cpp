@@ -16,6 +16,16 @@ std::vector<double> random_action(ssmc::Rng& rng, std::size_t n) {
   for (double& x : a) x = rng.uniform(-1.0, 1.0);
   return a;
 }
+// The default scenario with the UAV starting at (75, 40, 68) m, near the north edge and the
+// ceiling.
+ssmc::Scenario near_the_edge() {
+  ssmc::Scenario s = ssmc::default_scenario();
+  s.uavs[0].random_start = false;
+  s.uavs[0].x_m = 75.0;
+  s.uavs[0].y_m = 40.0;
+  s.uavs[0].z_m = 68.0;
+  return s;
+}
 }  // namespace
 
 TEST_CASE("environment: same seed, same episode, bit for bit", "[env]") {
@@ -59,11 +69,7 @@ TEST_CASE("environment: sizes, episode length and refusal of bad actions", "[env
 }
 
 TEST_CASE("environment: moves out of the region are clipped and flagged", "[env]") {
-  ssmc::Scenario s = ssmc::default_scenario();
-  s.uavs[0].random_start = false;
-  s.uavs[0].x_m = 75.0;
-  s.uavs[0].y_m = 40.0;
-  s.uavs[0].z_m = 68.0;
+  ssmc::Scenario s = near_the_edge();
   SsmcEnv env(s);
   env.reset(1);
   const auto step = env.step(std::vector<double>{1.0, 0.0, 1.0, 0.0});  // +20 m north, +5 m up
@@ -78,11 +84,7 @@ TEST_CASE("environment: moves out of the region are clipped and flagged", "[env]
 }
 
 TEST_CASE("environment: region penalties graded by the overshoot, or in full at ramp 0", "[env]") {
-  ssmc::Scenario s = ssmc::default_scenario();
-  s.uavs[0].random_start = false;
-  s.uavs[0].x_m = 75.0;
-  s.uavs[0].y_m = 40.0;
-  s.uavs[0].z_m = 68.0;
+  ssmc::Scenario s = near_the_edge();
   ssmc::Scenario free = s;
   free.reward.out_of_region_secrecy_factor = free.reward.out_of_region_energy_factor = 1.0;
   // +20 m north from x 75 overshoots by 15 m of 20, +5 m up from z 68 by 3 m of 5: 0.75.
