@@ -11,14 +11,6 @@
 
 namespace ssmc::cli {
 
-namespace {
-
-Scenario scenario_from(const std::string& path) {
-  return path.empty() ? default_scenario() : load_scenario(path);
-}
-
-}  // namespace
-
 void add_core_cli(CLI::App& app) {
   auto* scenario = app.add_subcommand("scenario", "Write or check a scenario file");
   scenario->require_subcommand(1);
@@ -51,7 +43,7 @@ void add_core_cli(CLI::App& app) {
   simulate->add_option("--out", out_dir, "output folder for trajectory.csv and summary.json")
       ->required();
   simulate->callback([] {
-    const Scenario s = scenario_from(scenario_file);
+    const Scenario s = load_scenario_or_default(scenario_file);
     PolicyOptions options;
     options.violation_probability = violation_probability;
     const EpisodeResult e = run_policy_episode(s, policy, seed, options);

@@ -515,6 +515,10 @@ Scenario load_scenario(const std::filesystem::path& path) {
   return parse_scenario(buffer.str(), path.string());
 }
 
+Scenario load_scenario_or_default(const std::filesystem::path& path) {
+  return path.empty() ? default_scenario() : load_scenario(path);
+}
+
 std::string to_toml(const Scenario& scenario, bool with_comments) {
   Scenario s = scenario;
   std::string out;

@@ -15,10 +15,6 @@ namespace ssmc::solvers {
 
 namespace {
 
-Scenario scenario_from(const std::string& path) {
-  return path.empty() ? default_scenario() : load_scenario(path);
-}
-
 std::string known_solvers() {
   std::string text;
   for (const auto& name : solver_names()) text += (text.empty() ? "" : "|") + name;
@@ -72,7 +68,7 @@ void add_cli(CLI::App& app) {
   solve_command->add_option("--out", out_dir, "output folder for front.csv")->required();
   solve_command->callback([] {
     find_solver(solver);  // refuse an unknown name before any work
-    const Scenario scenario = scenario_from(scenario_file);
+    const Scenario scenario = load_scenario_or_default(scenario_file);
     SolverOptions run_options = options;
     run_options.seed = seed;
     const SsmcmopSetup setup = make_ssmcmop_setup(scenario, seed, run_options);
@@ -98,7 +94,7 @@ void add_cli(CLI::App& app) {
   bound_command->add_option("--points", bound_options.points, "points per gradient sweep")
       ->capture_default_str();
   bound_command->callback([] {
-    const Scenario scenario = scenario_from(bound_scenario_file);
+    const Scenario scenario = load_scenario_or_default(bound_scenario_file);
     const ReferenceRates rates = reference_rates(scenario, bound_seed);
     fmt::print("slot  optimal_bps_hz  non_uav_bps_hz\n");
     for (std::size_t t = 0; t < rates.optimal_bps_hz.size(); ++t)

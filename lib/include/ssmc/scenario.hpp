@@ -183,6 +183,9 @@ void validate(const Scenario& scenario);
 // Reading refuses unknown keys, wrong types and out-of-range values (ScenarioError, with the file
 // name and line). Missing keys keep their defaults.
 Scenario load_scenario(const std::filesystem::path& path);
+// The `--scenario` of the command-line tools: the default scenario for an empty path, else the
+// file.
+Scenario load_scenario_or_default(const std::filesystem::path& path);
 Scenario parse_scenario(const std::string& toml_text, const std::string& source_name = "<string>");
 // Applies a TOML text onto an existing scenario (overrides of experiment grids), then validates.
 void apply_toml(Scenario& scenario, const std::string& toml_text, const std::string& source_name);

@@ -33,8 +33,7 @@ std::vector<double> SsmcEnv::reset(std::uint64_t seed) {
   started_ = true;
   uav_position_ = realisation_.uav_start;
   uav_power_dbm_.assign(uav_count(), s.uav.power_min_dbm);
-  previous_forward_speed_mps_.assign(uav_count(), 0.0);
-  previous_velocity_mps_.assign(uav_count(), Eigen::Vector3d::Zero());
+  previous_move_m_.assign(uav_count(), Eigen::Vector3d::Zero());
   transmit_energy_j_.assign(uav_count(), 0.0);
   return observation();
 }
@@ -66,9 +65,10 @@ std::vector<double> SsmcEnv::observation() const {
     obs.push_back((uav_position_[u].y() - cy) / hy);
     obs.push_back((uav_position_[u].z() - cz) / hz);
     if (s.state.uav_velocity) {
-      obs.push_back(previous_velocity_mps_[u].x() / s.uav.max_horizontal_speed_mps);
-      obs.push_back(previous_velocity_mps_[u].y() / s.uav.max_horizontal_speed_mps);
-      obs.push_back(previous_velocity_mps_[u].z() / s.uav.max_vertical_speed_mps);
+      const Eigen::Vector3d velocity_mps = previous_move_m_[u] / s.time.slot_s;
+      obs.push_back(velocity_mps.x() / s.uav.max_horizontal_speed_mps);
+      obs.push_back(velocity_mps.y() / s.uav.max_horizontal_speed_mps);
+      obs.push_back(velocity_mps.z() / s.uav.max_vertical_speed_mps);
     }
   }
   const Eigen::Vector3d sat = realisation_.serving_satellite_position(slot_);
@@ -100,6 +100,11 @@ std::array<double, 4> SsmcEnv::encode(const UavCommand& c) const {
   return {std::clamp(c.displacement_m.x() / h, -1.0, 1.0),
           std::clamp(c.displacement_m.y() / h, -1.0, 1.0),
           std::clamp(c.displacement_m.z() / v, -1.0, 1.0), std::clamp(p, -1.0, 1.0)};
+}
+
+double SsmcEnv::previous_forward_speed_mps(std::size_t uav) const {
+  const Eigen::Vector3d& d = previous_move_m_[uav];
+  return forward_speed_mps(SlotMotion{d.x(), d.y(), d.z()}, scenario().time.slot_s);
 }
 
 SsmcStep SsmcEnv::step(std::span<const double> action) {
@@ -148,9 +153,8 @@ SsmcStep SsmcEnv::step(std::span<const double> action) {
     const Eigen::Vector3d d = clipped - uav_position_[u];
     const SlotMotion motion{d.x(), d.y(), d.z()};
     const double energy =
-        slot_energy_j(s.propulsion, s.uav, s.time.slot_s, motion, previous_forward_speed_mps_[u]);
-    previous_forward_speed_mps_[u] = forward_speed_mps(motion, s.time.slot_s);
-    previous_velocity_mps_[u] = d / s.time.slot_s;
+        slot_energy_j(s.propulsion, s.uav, s.time.slot_s, motion, previous_forward_speed_mps(u));
+    previous_move_m_[u] = d;
     uav_position_[u] = clipped;
     uav_power_dbm_[u] = c.power_dbm;
     power_w[u] = units::dbm_to_watt(c.power_dbm);

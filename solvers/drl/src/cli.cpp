@@ -124,10 +124,6 @@ Loaded load_trained(const fs::path& checkpoint) {
   return l;
 }
 
-Scenario scenario_at(const std::string& path) {
-  return path.empty() ? default_scenario() : load_scenario(path);
-}
-
 // Plays `policy` on each seed through ssmc::run_episode. With `trajectories`, writes
 // trajectory_<k>.csv (the layout of `ssmc simulate`) there and prints the episode's constraint
 // counts.
@@ -159,12 +155,12 @@ struct EvaluateArguments {
 // A scripted policy of ssmc::make_policy on the trainer's evaluation seeds, reported as agents
 // are: the baseline rows of a learning comparison.
 void run_evaluate_policy(const EvaluateArguments& a) {
-  const Scenario scenario = scenario_at(a.scenario);
+  const Scenario scenario = load_scenario_or_default(a.scenario);
   const std::vector<double> reporting = two_objective_weights(a.report_tau_1);
   const auto seeds = evaluation_seeds(a.episodes);
   const std::unique_ptr<Policy> policy = make_policy(a.policy);
-  fs::create_directories(a.out);
   const fs::path out(a.out);
+  fs::create_directories(out);
   std::vector<double> reward_sum(2, 0.0);
   double f1 = 0.0, f2 = 0.0, violated = 0.0, slots = 0.0;
   for (const EpisodeResult& e :
@@ -172,8 +168,7 @@ void run_evaluate_policy(const EvaluateArguments& a) {
     for (std::size_t m = 0; m < 2; ++m) reward_sum[m] += e.reward_sum[m] / double(seeds.size());
     f1 += e.f1_secrecy_bps_hz / double(seeds.size());
     f2 += e.f2_energy_j / double(seeds.size());
-    for (const auto& slot : e.slots)
-      violated += slot.c5_violated || slot.c6_violated || slot.c7_violated || slot.out_of_region;
+    for (const auto& slot : e.slots) violated += slot.any_violation();
     slots += double(e.slots.size());
   }
   pareto::Front front = pareto::make_ssmc_front();
@@ -187,13 +182,13 @@ void run_evaluate_policy(const EvaluateArguments& a) {
               {"episodes", std::to_string(a.episodes)},
               {"mean_scalarised_return", fmt::format("{:.17g}", scalarise(reward_sum, reporting))}};
   front.points.push_back(p);
-  pareto::write_front_csv(fs::path(a.out) / "front.csv", front);
+  pareto::write_front_csv(out / "front.csv", front);
   std::cout << fmt::format(
       "{}: mean return ({:.6g}, {:.6g}), scalarised at tau_1 {:.2f}: {:.6g}, f1_secrecy_bps_hz "
       "{:.6g}, f2_energy_j {:.6g}, violation_share {:.6g}\n",
       a.policy, reward_sum[0], reward_sum[1], a.report_tau_1, scalarise(reward_sum, reporting), f1,
       f2, violated / slots);
-  std::cout << "front written to " << (fs::path(a.out) / "front.csv").string() << "\n";
+  std::cout << "front written to " << (out / "front.csv").string() << "\n";
 }
 
 void run_evaluate(const EvaluateArguments& a) {
@@ -250,7 +245,8 @@ void run_evaluate(const EvaluateArguments& a) {
     if (!ssmc) throw std::invalid_argument("--trajectories needs an agent trained on --env ssmc");
     AgentPolicy policy(*l.agent);
     const fs::path dir(out);
-    play_on_seeds(scenario_at(l.state.value("scenario", std::string())), policy, seeds, &dir);
+    play_on_seeds(load_scenario_or_default(l.state.value("scenario", std::string())), policy, seeds,
+                  &dir);
   }
 }
 

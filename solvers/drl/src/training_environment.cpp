@@ -20,10 +20,8 @@ class SsmcTrainingEnvironment final : public TrainingEnvironment {
   std::vector<double> reset(std::uint64_t seed) override { return env_.reset(seed); }
   TrainingStep step(std::span<const double> action) override {
     env::SsmcStep s = env_.step(action);
-    const bool violated =
-        s.info.c5_violated || s.info.c6_violated || s.info.c7_violated || s.info.out_of_region;
     const std::vector<double> metrics = {s.info.secrecy_rate_bps_hz, s.info.energy_j,
-                                         violated ? 1.0 : 0.0};
+                                         s.info.any_violation() ? 1.0 : 0.0};
     return {static_cast<env::StepResult&&>(std::move(s)), metrics};
   }
   // Episode means of the first two are f1 and f2 of the front (pareto/front.hpp,
@@ -42,8 +40,7 @@ std::unique_ptr<TrainingEnvironment> make_training_environment(const std::string
   if (name == "pendulum")
     return std::make_unique<GenericTrainingEnvironment<env::Pendulum>>("pendulum", env::Pendulum{});
   if (name == "ssmc")
-    return std::make_unique<SsmcTrainingEnvironment>(
-        scenario_path.empty() ? default_scenario() : load_scenario(scenario_path));
+    return std::make_unique<SsmcTrainingEnvironment>(load_scenario_or_default(scenario_path));
   throw std::invalid_argument("--env " + name + ": must be ssmc or pendulum");
 }
 

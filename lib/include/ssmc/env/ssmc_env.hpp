@@ -48,6 +48,8 @@ struct SlotInfo {
   // out_of_region_ramp is 0, else the largest overshoot / (ramp x largest move), capped at 1.
   double out_of_region_severity = 0.0;
   std::array<double, 2> reward{0.0, 0.0};
+  // C5, C6 or C7 violated, or a clipped move: the slots counted by the violation share.
+  bool any_violation() const { return c5_violated || c6_violated || c7_violated || out_of_region; }
 };
 
 struct SsmcStep : StepResult {
@@ -87,6 +89,8 @@ class SsmcEnv {
   std::vector<double> observation() const;
 
  private:
+  double previous_forward_speed_mps(std::size_t uav) const;
+
   RealisationFactory factory_;
   LinkConstants links_;
   Realisation realisation_;
@@ -94,8 +98,10 @@ class SsmcEnv {
   std::size_t slot_ = 0;
   bool started_ = false;
   std::vector<Eigen::Vector3d> uav_position_;
-  std::vector<double> uav_power_dbm_, previous_forward_speed_mps_, transmit_energy_j_;
-  std::vector<Eigen::Vector3d> previous_velocity_mps_;
+  std::vector<double> uav_power_dbm_, transmit_energy_j_;
+  // Each UAV's move over the last slot (zero at reset): its velocity in the state and the
+  // previous forward speed of Eq. 11's kinetic term.
+  std::vector<Eigen::Vector3d> previous_move_m_;
 };
 
 static_assert(Environment<SsmcEnv>);
