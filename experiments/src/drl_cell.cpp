@@ -64,15 +64,11 @@ drl::AgentConfig agent_config(const Cell& cell) {
     for (auto field = it->begin(); field != it->end(); ++field) {
       const std::string value = json_scalar_text(field.value());
       try {
-        drl::apply_override(config, field.key() + "=" + value);
+        drl::set_parameter(config, field.key(), value);
       } catch (const std::invalid_argument& e) {
-        // apply_override speaks of the CLI's --set; here the option is the study's.
-        std::string why = e.what();
-        if (why.rfind("--set ", 0) == 0 && why.find(": ") != std::string::npos)
-          why = why.substr(why.find(": ") + 2);
         throw std::invalid_argument(fmt::format("{}: solver '{}': option agent.{} = {}: {}",
                                                 cell.experiment, cell.solver, field.key(), value,
-                                                why));
+                                                e.what()));
       }
     }
   }

@@ -94,11 +94,7 @@ double parse_real(const std::string& text) {
 }
 }  // namespace
 
-void apply_override(AgentConfig& config, const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos)
-    throw std::invalid_argument("--set \"" + assignment + "\": expected key=value");
-  const std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+void set_parameter(AgentConfig& config, const std::string& key, const std::string& value) {
   FieldList fields;
   config.describe(fields);
   for (const FieldSpec& f : fields.fields()) {
@@ -121,12 +117,22 @@ void apply_override(AgentConfig& config, const std::string& assignment) {
           if (!item.empty()) (*v)->push_back(parse_real(item));
       }
     } catch (const std::logic_error& e) {
-      throw std::invalid_argument(fmt::format("--set {}: {}", assignment, e.what()));
+      throw std::invalid_argument(e.what());
     }
     return;
   }
-  throw std::invalid_argument(
-      fmt::format("--set {}: unknown agent parameter \"{}\"", assignment, key));
+  throw std::invalid_argument(fmt::format("unknown agent parameter \"{}\"", key));
+}
+
+void apply_override(AgentConfig& config, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos)
+    throw std::invalid_argument("--set \"" + assignment + "\": expected key=value");
+  try {
+    set_parameter(config, assignment.substr(0, eq), assignment.substr(eq + 1));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(fmt::format("--set {}: {}", assignment, e.what()));
+  }
 }
 
 nlohmann::json config_to_json(const AgentConfig& config) {

@@ -89,8 +89,11 @@ struct AgentConfig {
   std::vector<double> resolved_weights(std::size_t reward_size) const;
 };
 
-// Reads "key=value" overrides (the CLI's --set) into `config`; throws std::invalid_argument for an
-// unknown key or an unparsable value.
+// Sets the field `key` from its text; throws std::invalid_argument for an unknown key or an
+// unparsable value (the message names neither the key's source nor the value's).
+void set_parameter(AgentConfig& config, const std::string& key, const std::string& value);
+// Reads a "key=value" override (the CLI's --set) into `config`; the errors of set_parameter,
+// prefixed with "--set key=value: ".
 void apply_override(AgentConfig& config, const std::string& assignment);
 
 // Every field by its key, and back (checkpoints and trainer.json record the configuration so
