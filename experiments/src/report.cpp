@@ -7,8 +7,10 @@
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <ostream>
 #include <set>
+#include <string_view>
 
 #include "ssmc/atomic_file.hpp"
 #include "ssmc/experiments/result_store.hpp"
@@ -296,76 +298,79 @@ class ExperimentReport {
     return md;
   }
 
-  std::string constraint_table() const {
-    std::string md =
-        "### Constraint fulfilment\n\n| grid point | solver | episodes | slots | C5 violated | C6 "
-        "violated | C7 violated | out of region |\n|---|---|---:|---:|---:|---:|---:|---:|\n";
+  // A table with a row per grid point and solver: `row` returns the row, or nothing for a solver
+  // without runs of its kind; without any row the whole table, header and note, is left out.
+  template <class Row>
+  std::string optional_table(std::string table, Row&& row, std::string_view note) const {
     bool any = false;
     for (const auto& g : groups_)
-      for (const auto& [solver, runs] : by_solver(g)) {
-        double slots = 0, c5 = 0, c6 = 0, c7 = 0, out = 0;
-        std::size_t episodes = 0;
-        for (const Run* r : runs) {
-          if (!r->metrics.count("c6_violations")) continue;
-          ++episodes;
-          slots += r->metrics.at("slots");
-          c5 += r->metrics.at("c5_violations");
-          c6 += r->metrics.at("c6_violations");
-          c7 += r->metrics.at("c7_violations");
-          out += r->metrics.at("out_of_region_slots");
+      for (const auto& [solver, runs] : by_solver(g))
+        if (std::optional<std::string> line = row(g, solver, runs)) {
+          table += *line;
+          any = true;
         }
-        if (episodes == 0) continue;
-        any = true;
-        auto pct = [&](double v) { return fmt::format("{:.1f} %", 100.0 * v / slots); };
-        md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", g.label, solver, episodes,
-                          slots, pct(c5), pct(c6), pct(c7), pct(out));
-      }
-    if (!any) return {};
-    return md + "\nShare of slots in which each constraint was violated (MODEL.md §6).\n\n";
+    return any ? table + std::string(note) : std::string{};
+  }
+
+  std::string constraint_table() const {
+    return optional_table(
+        "### Constraint fulfilment\n\n| grid point | solver | episodes | slots | C5 violated | C6 "
+        "violated | C7 violated | out of region |\n|---|---|---:|---:|---:|---:|---:|---:|\n",
+        [](const Group& g, const std::string& solver,
+           const std::vector<const Run*>& runs) -> std::optional<std::string> {
+          double slots = 0, c5 = 0, c6 = 0, c7 = 0, out = 0;
+          std::size_t episodes = 0;
+          for (const Run* r : runs) {
+            if (!r->metrics.count("c6_violations")) continue;
+            ++episodes;
+            slots += r->metrics.at("slots");
+            c5 += r->metrics.at("c5_violations");
+            c6 += r->metrics.at("c6_violations");
+            c7 += r->metrics.at("c7_violations");
+            out += r->metrics.at("out_of_region_slots");
+          }
+          if (episodes == 0) return std::nullopt;
+          auto pct = [&](double v) { return fmt::format("{:.1f} %", 100.0 * v / slots); };
+          return fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", g.label, solver,
+                             episodes, slots, pct(c5), pct(c6), pct(c7), pct(out));
+        },
+        "\nShare of slots in which each constraint was violated (MODEL.md §6).\n\n");
   }
 
   // The MDP's scalarised return (Eq. 19) of each played episode, the learners' objective; the deep
   // RL rows add what their training cost.
   std::string return_table() const {
-    std::string md =
+    return optional_table(
         "### Scalarised return\n\n| grid point | solver | runs | tau_1 | return | training steps "
-        "| training time (s) |\n|---|---|---:|---:|---:|---:|---:|\n";
-    bool any = false;
-    for (const auto& g : groups_)
-      for (const auto& [solver, runs] : by_solver(g)) {
-        const Stats ret = metric(runs, "scalarised_return");
-        if (ret.n == 0) continue;
-        any = true;
-        const Stats steps = metric(runs, "train_steps"), seconds = metric(runs, "train_s");
-        md +=
-            fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", g.label, solver, ret.n,
-                        number(metric(runs, "weight_tau_1").mean), mean_ci(ret),
-                        steps.n ? number(steps.mean) : "—", seconds.n ? number(seconds.mean) : "—");
-      }
-    if (!any) return {};
-    return md +
-           "\nSum over the episode's slots of (tau_1 R1 + (1 - tau_1) R2), Eq. 18-19 with the "
-           "penalties, on each run's own seed; mean ± 95 % half-width over seeds.\n\n";
+        "| training time (s) |\n|---|---|---:|---:|---:|---:|---:|\n",
+        [](const Group& g, const std::string& solver,
+           const std::vector<const Run*>& runs) -> std::optional<std::string> {
+          const Stats ret = metric(runs, "scalarised_return");
+          if (ret.n == 0) return std::nullopt;
+          const Stats steps = metric(runs, "train_steps"), seconds = metric(runs, "train_s");
+          return fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", g.label, solver, ret.n,
+                             number(metric(runs, "weight_tau_1").mean), mean_ci(ret),
+                             steps.n ? number(steps.mean) : "—",
+                             seconds.n ? number(seconds.mean) : "—");
+        },
+        "\nSum over the episode's slots of (tau_1 R1 + (1 - tau_1) R2), Eq. 18-19 with the "
+        "penalties, on each run's own seed; mean ± 95 % half-width over seeds.\n\n");
   }
 
   std::string latency_table() const {
-    std::string md =
+    return optional_table(
         "### Decision latency\n\n| grid point | solver | runs | median (µs) | p95 (µs) | max (µs) "
-        "|\n|---|---|---:|---:|---:|---:|\n";
-    bool any = false;
-    for (const auto& g : groups_)
-      for (const auto& [solver, runs] : by_solver(g)) {
-        const Stats median = metric(runs, "latency_median_us");
-        if (median.n == 0) continue;
-        any = true;
-        md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", g.label, solver, median.n,
-                          number(median.mean), number(metric(runs, "latency_p95_us").mean),
-                          number(metric(runs, "latency_max_us").max));
-      }
-    if (!any) return {};
-    return md +
-           "\nWall time of one decision (the policy's act), mean over runs of each run's "
-           "statistic; max is the largest over runs.\n\n";
+        "|\n|---|---|---:|---:|---:|---:|\n",
+        [](const Group& g, const std::string& solver,
+           const std::vector<const Run*>& runs) -> std::optional<std::string> {
+          const Stats median = metric(runs, "latency_median_us");
+          if (median.n == 0) return std::nullopt;
+          return fmt::format("| {} | {} | {} | {} | {} | {} |\n", g.label, solver, median.n,
+                             number(median.mean), number(metric(runs, "latency_p95_us").mean),
+                             number(metric(runs, "latency_max_us").max));
+        },
+        "\nWall time of one decision (the policy's act), mean over runs of each run's "
+        "statistic; max is the largest over runs.\n\n");
   }
 
   void write_summary_csv() const {

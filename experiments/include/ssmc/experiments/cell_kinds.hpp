@@ -25,7 +25,7 @@ struct CellKind {
   std::function<CellResult(const Cell&)> run;
   // Optional: throws std::invalid_argument for options the kind cannot run, so expand_cells
   // refuses them before the first cell starts (empty: the options are read when a cell runs).
-  std::function<void(const Cell&)> check;
+  std::function<void(const Cell&)> check = {};
 };
 
 const std::vector<CellKind>& cell_kinds();
