@@ -8,6 +8,7 @@
 
 #include "ssmc/drl/checkpoint.hpp"
 #include "ssmc/drl/detail/off_policy_updates.hpp"
+#include "ssmc/drl/flat_parameters.hpp"
 #include "ssmc/drl/mlp.hpp"
 #include "ssmc/drl/observation_normaliser.hpp"
 #include "ssmc/drl/ou_noise.hpp"
@@ -51,10 +52,16 @@ class DdpgAgent final : public Agent {
     critic_target_ = VectorCritic(obs + act, hidden, rew);
     hard_update(*actor_target_, *actor_);
     hard_update(*critic_target_, *critic_);
-    actor_optimizer_ = std::make_unique<torch::optim::Adam>(
-        actor_->parameters(), torch::optim::AdamOptions(config.actor_learning_rate));
+    actor_parameters_ = FlatParameters({actor_->parameters()});
+    critic_parameters_ = FlatParameters({critic_->parameters()});
+    target_parameters_ =
+        FlatParameters({actor_target_->parameters(), critic_target_->parameters()});
+    actor_optimizer_ =
+        std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{actor_parameters_.leaf()},
+                                             torch::optim::AdamOptions(config.actor_learning_rate));
     critic_optimizer_ = std::make_unique<torch::optim::Adam>(
-        critic_->parameters(), torch::optim::AdamOptions(config.critic_learning_rate));
+        std::vector<torch::Tensor>{critic_parameters_.leaf()},
+        torch::optim::AdamOptions(config.critic_learning_rate));
     refresh_weights();
   }
 
@@ -190,19 +197,19 @@ class DdpgAgent final : public Agent {
     }
     const auto q = critic_->forward({observation, batch.action});
     const auto critic_loss = (q - target).pow(2).sum(-1).mean();
-    critic_optimizer_->zero_grad();
+    critic_parameters_.zero_grad();
     critic_loss.backward();
     critic_optimizer_->step();
 
     const auto action = torch::tanh(actor_->forward(observation));
     const auto actor_loss =
         -scalarise(critic_->forward({observation, action}), weights_tensor_).mean();
-    actor_optimizer_->zero_grad();
+    actor_parameters_.zero_grad();
     actor_loss.backward();
     actor_optimizer_->step();
 
-    soft_update(*actor_target_, *actor_, config_.soft_update);
-    soft_update(*critic_target_, *critic_, config_.soft_update);
+    soft_update(target_parameters_.groups(0, 0), actor_parameters_.data(), config_.soft_update);
+    soft_update(target_parameters_.groups(1, 1), critic_parameters_.data(), config_.soft_update);
     ++gradient_steps_;
     return {critic_loss.item<double>(), actor_loss.item<double>()};
   }
@@ -217,6 +224,8 @@ class DdpgAgent final : public Agent {
   Rng replay_rng_, action_rng_;
   Mlp actor_{nullptr}, actor_target_{nullptr};
   VectorCritic critic_{nullptr}, critic_target_{nullptr};
+  FlatParameters actor_parameters_, critic_parameters_,
+      target_parameters_;  // targets: actor, critic
   std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_;
   std::uint64_t gradient_steps_ = 0;
   std::uint64_t last_env_step_ = 0;

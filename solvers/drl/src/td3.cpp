@@ -9,6 +9,7 @@
 
 #include "ssmc/drl/checkpoint.hpp"
 #include "ssmc/drl/detail/off_policy_updates.hpp"
+#include "ssmc/drl/flat_parameters.hpp"
 #include "ssmc/drl/mlp.hpp"
 #include "ssmc/drl/observation_normaliser.hpp"
 #include "ssmc/drl/replay_buffer.hpp"
@@ -54,12 +55,16 @@ class Td3Agent final : public Agent {
     hard_update(*actor_target_, *actor_);
     hard_update(*critic1_target_, *critic1_);
     hard_update(*critic2_target_, *critic2_);
-    auto critic_parameters = critic1_->parameters();
-    for (const auto& p : critic2_->parameters()) critic_parameters.push_back(p);
-    actor_optimizer_ = std::make_unique<torch::optim::Adam>(
-        actor_->parameters(), torch::optim::AdamOptions(config.actor_learning_rate));
+    actor_parameters_ = FlatParameters({actor_->parameters()});
+    critic_parameters_ = FlatParameters({critic1_->parameters(), critic2_->parameters()});
+    target_parameters_ = FlatParameters({actor_target_->parameters(), critic1_target_->parameters(),
+                                         critic2_target_->parameters()});
+    actor_optimizer_ =
+        std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{actor_parameters_.leaf()},
+                                             torch::optim::AdamOptions(config.actor_learning_rate));
     critic_optimizer_ = std::make_unique<torch::optim::Adam>(
-        critic_parameters, torch::optim::AdamOptions(config.critic_learning_rate));
+        std::vector<torch::Tensor>{critic_parameters_.leaf()},
+        torch::optim::AdamOptions(config.critic_learning_rate));
     refresh_weights();
   }
 
@@ -207,7 +212,7 @@ class Td3Agent final : public Agent {
     const auto q2 = critic2_->forward({observation, batch.action});
     const auto critic_loss =
         (q1 - target).pow(2).sum(-1).mean() + (q2 - target).pow(2).sum(-1).mean();
-    critic_optimizer_->zero_grad();
+    critic_parameters_.zero_grad();
     critic_loss.backward();
     critic_optimizer_->step();
     ++critic_updates_;
@@ -220,12 +225,11 @@ class Td3Agent final : public Agent {
     const auto action = torch::tanh(actor_->forward(observation));
     const auto actor_loss =
         -scalarise(critic1_->forward({observation, action}), weights_tensor_).mean();
-    actor_optimizer_->zero_grad();
+    actor_parameters_.zero_grad();
     actor_loss.backward();
     actor_optimizer_->step();
-    soft_update(*actor_target_, *actor_, config_.soft_update);
-    soft_update(*critic1_target_, *critic1_, config_.soft_update);
-    soft_update(*critic2_target_, *critic2_, config_.soft_update);
+    soft_update(target_parameters_.groups(0, 0), actor_parameters_.data(), config_.soft_update);
+    soft_update(target_parameters_.groups(1, 2), critic_parameters_.data(), config_.soft_update);
     last_actor_loss_ = actor_loss.item<double>();
     return {critic_loss.item<double>(), last_actor_loss_};
   }
@@ -240,6 +244,8 @@ class Td3Agent final : public Agent {
   Mlp actor_{nullptr}, actor_target_{nullptr};
   VectorCritic critic1_{nullptr}, critic2_{nullptr}, critic1_target_{nullptr},
       critic2_target_{nullptr};
+  // Targets: actor, critic 1, critic 2 (the critics' tensor holds critic 1 then critic 2).
+  FlatParameters actor_parameters_, critic_parameters_, target_parameters_;
   std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_;
   std::uint64_t gradient_steps_ = 0;
   std::uint64_t critic_updates_ = 0;

@@ -18,7 +18,8 @@
 namespace ssmc::drl {
 
 inline constexpr const char* checkpoint_format = "ssmc-drl-checkpoint";
-// 2: SAC and TransSAC optimisers hold one flat tensor per network set (flat_parameters.hpp).
+// 2: SAC, TransSAC, DDPG and TD3 optimisers hold one flat tensor per network set
+// (flat_parameters.hpp).
 inline constexpr int checkpoint_version = 2;
 
 class CheckpointWriter {
