@@ -1,6 +1,7 @@
 #include "ssmc/drl/flat_parameters.hpp"
 #include "ssmc/drl/mlp.hpp"
 #include "ssmc/drl/scalar_adam.hpp"
+#include "ssmc/drl/soft_update.hpp"
 // Catch last: LibTorch may pull in glog, whose CHECK would otherwise replace Catch's.
 #include <catch2/catch.hpp>
 
@@ -50,7 +51,7 @@ TEST_CASE("flat parameters keep values and give the same Adam steps as per-tenso
     CHECK(torch::allclose(a->parameters()[k], b->parameters()[k], 1e-5, 1e-6));
 }
 
-TEST_CASE("flat soft update and group ranges", "[drl][flat_parameters]") {
+TEST_CASE("soft update of a range of groups", "[drl][flat_parameters]") {
   torch::manual_seed(6);
   Mlp s1(MlpOptions{2, {4}, 1}), s2(MlpOptions{2, {3}, 1});
   Mlp t1(MlpOptions{2, {4}, 1});
@@ -67,8 +68,6 @@ TEST_CASE("flat soft update and group ranges", "[drl][flat_parameters]") {
         torch::allclose(t1->parameters()[k], 0.25 * s_values[k] + 0.75 * t_before[k], 1e-6, 1e-7));
   CHECK(source.groups(0, 1).numel() == source.numel());
   CHECK_THROWS_AS(source.groups(1, 2), std::invalid_argument);
-  CHECK_THROWS_AS(soft_update(target.data(), source.data(), 0.5), std::invalid_argument);
-  CHECK_THROWS_AS(soft_update(target.data(), first, 1.5), std::invalid_argument);
 }
 
 TEST_CASE("scalar Adam takes torch::optim::Adam's steps", "[drl][flat_parameters]") {

@@ -49,15 +49,4 @@ void FlatParameters::zero_grad() {
   gradient_.zero_();
 }
 
-void soft_update(const torch::Tensor& target, const torch::Tensor& source, double kappa) {
-  if (!(kappa > 0.0 && kappa <= 1.0))
-    throw std::invalid_argument(fmt::format("soft update kappa = {}: must lie in (0, 1]", kappa));
-  if (!target.sizes().equals(source.sizes()))
-    throw std::invalid_argument(fmt::format("soft update: target has {} values, source {}",
-                                            target.numel(), source.numel()));
-  torch::NoGradGuard no_grad;
-  torch::Tensor t = target.detach();
-  t.mul_(1.0 - kappa).add_(source, kappa);
-}
-
 }  // namespace ssmc::drl

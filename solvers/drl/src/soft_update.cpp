@@ -32,15 +32,15 @@ void for_matching(torch::nn::Module& target, const torch::nn::Module& source, F&
 }
 }  // namespace
 
-void soft_update(torch::nn::Module& target, const torch::nn::Module& source, double kappa) {
+void soft_update(const torch::Tensor& target, const torch::Tensor& source, double kappa) {
   if (!(kappa > 0.0 && kappa <= 1.0))
     throw std::invalid_argument(fmt::format("soft update kappa = {}: must lie in (0, 1]", kappa));
-  for_matching(target, source, [kappa](torch::Tensor& to, const torch::Tensor& from) {
-    if (to.is_floating_point())
-      to.mul_(1.0 - kappa).add_(from, kappa);
-    else
-      to.copy_(from);
-  });
+  if (!target.sizes().equals(source.sizes()))
+    throw std::invalid_argument(fmt::format("soft update: target has {} values, source {}",
+                                            target.numel(), source.numel()));
+  torch::NoGradGuard no_grad;
+  torch::Tensor t = target.detach();
+  t.mul_(1.0 - kappa).add_(source, kappa);
 }
 
 void hard_update(torch::nn::Module& target, const torch::nn::Module& source) {

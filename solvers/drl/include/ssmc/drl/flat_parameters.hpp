@@ -36,8 +36,4 @@ class FlatParameters {
   std::vector<std::int64_t> group_offsets_;  // group g occupies [offsets[g], offsets[g + 1])
 };
 
-// Polyak averaging of a flat target: target <- kappa * source + (1 - kappa) * target. The
-// shapes must match (std::invalid_argument).
-void soft_update(const torch::Tensor& target, const torch::Tensor& source, double kappa);
-
 }  // namespace ssmc::drl

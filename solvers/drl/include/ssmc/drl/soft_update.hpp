@@ -5,8 +5,11 @@
 
 namespace ssmc::drl {
 
-// Parameters and buffers of both modules must match in name and shape (std::invalid_argument).
-void soft_update(torch::nn::Module& target, const torch::nn::Module& source, double kappa);
+// On flat parameter tensors (flat_parameters.hpp); the shapes must match and kappa lie in (0, 1]
+// (std::invalid_argument).
+void soft_update(const torch::Tensor& target, const torch::Tensor& source, double kappa);
+// Copies every parameter and buffer; both modules must match in name and shape
+// (std::invalid_argument).
 void hard_update(torch::nn::Module& target, const torch::nn::Module& source);
 
 }  // namespace ssmc::drl
