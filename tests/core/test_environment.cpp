@@ -83,6 +83,46 @@ TEST_CASE("environment: moves out of the region are clipped and flagged", "[env]
   CHECK(inside.info.uav_position[0].x() == Approx(70.0));
 }
 
+TEST_CASE("environment: keep_in_region shortens only the moves that would leave the region",
+          "[env]") {
+  SsmcEnv env(near_the_edge());
+  env.reset(1);
+  // +20 m north and +5 m up from (75, 40, 68): ends on the walls x = 80 and z = 70, unflagged.
+  const std::vector<double> out_north = {1.0, 0.0, 1.0, 0.3};
+  const auto projected = env.keep_in_region(out_north);
+  CHECK(projected[0] == Approx(0.25).margin(1e-6));
+  CHECK(projected[1] == 0.0);
+  CHECK(projected[2] == Approx(0.4).margin(1e-6));
+  CHECK(projected[3] == 0.3);
+  const auto step = env.step(projected);
+  CHECK_FALSE(step.info.out_of_region);
+  CHECK(step.info.uav_position[0].x() == Approx(80.0).margin(1e-5));
+  CHECK(step.info.uav_position[0].x() < 80.0);
+  CHECK(step.info.uav_position[0].z() == Approx(70.0).margin(1e-5));
+  const std::vector<double> inward = {-0.5, 0.2, -0.4, -1.0};
+  CHECK(env.keep_in_region(inward) == inward);
+  CHECK_THROWS_WITH(env.keep_in_region(std::vector<double>{0.0, 0.0}),
+                    Catch::Contains("expected 4 per UAV"));
+
+  // From anywhere, with any action, the projected move is never clipped or flagged, and never
+  // longer than the requested one on any axis.
+  ssmc::Rng rng(7);
+  for (std::uint64_t seed : {2u, 3u}) {
+    env.reset(seed);
+    for (int t = 0; t < 40; ++t) {
+      std::vector<double> a = random_action(rng, env.action_size());
+      for (int k = 0; k < 3; ++k) a[k] *= 3.0;  // most moves aim far outside
+      const Eigen::Vector3d before = env.uav_position()[0];
+      const auto p = env.keep_in_region(a);
+      const Eigen::Vector3d requested = env.decode(a).displacement_m;
+      const auto s = env.step(p);
+      REQUIRE_FALSE(s.info.out_of_region);
+      const Eigen::Vector3d moved = s.info.uav_position[0] - before;
+      for (int k = 0; k < 3; ++k) REQUIRE(std::abs(moved(k)) <= std::abs(requested(k)) + 1e-5);
+    }
+  }
+}
+
 TEST_CASE("environment: region penalties graded by the overshoot, or in full at ramp 0", "[env]") {
   ssmc::Scenario s = near_the_edge();
   ssmc::Scenario free = s;

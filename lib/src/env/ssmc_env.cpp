@@ -102,6 +102,36 @@ std::array<double, 4> SsmcEnv::encode(const UavCommand& c) const {
           std::clamp(c.displacement_m.z() / v, -1.0, 1.0), std::clamp(p, -1.0, 1.0)};
 }
 
+std::vector<double> SsmcEnv::keep_in_region(std::span<const double> action) const {
+  if (action.size() != action_size())
+    throw std::invalid_argument("SsmcEnv::keep_in_region: action has " +
+                                std::to_string(action.size()) +
+                                " entries, expected 4 per UAV = " + std::to_string(action_size()));
+  // Far below a metre, far above the rounding of decode(encode(d)).
+  constexpr double kInside_m = 1e-6;
+  const auto& reg = scenario().region;
+  const Eigen::Vector3d low(reg.x_min_m, reg.y_min_m, reg.z_min_m);
+  const Eigen::Vector3d high(reg.x_max_m, reg.y_max_m, reg.z_max_m);
+  std::vector<double> out(action.begin(), action.end());
+  for (std::size_t u = 0; u < uav_count(); ++u) {
+    const std::span<const double> block = action.subspan(4 * u, 4);
+    UavCommand c = decode(block);
+    const Eigen::Vector3d here = uav_position_[u];
+    const Eigen::Vector3d wanted = here + c.displacement_m;
+    if ((wanted.array() >= low.array()).all() && (wanted.array() <= high.array()).all()) continue;
+    Eigen::Vector3d target = wanted;
+    for (int k = 0; k < 3; ++k) {
+      const double margin = std::min(kInside_m, 0.5 * (high(k) - low(k)));
+      if (wanted(k) < low(k)) target(k) = low(k) + margin;
+      if (wanted(k) > high(k)) target(k) = high(k) - margin;
+    }
+    c.displacement_m = target - here;
+    const std::array<double, 4> a = encode(c);
+    for (int k = 0; k < 3; ++k) out[4 * u + k] = a[k];
+  }
+  return out;
+}
+
 double SsmcEnv::previous_forward_speed_mps(std::size_t uav) const {
   const Eigen::Vector3d& d = previous_move_m_[uav];
   return forward_speed_mps(SlotMotion{d.x(), d.y(), d.z()}, scenario().time.slot_s);

@@ -79,6 +79,11 @@ class SsmcEnv {
   UavCommand decode(std::span<const double> action_block) const;
   // Inverse of decode for a displacement inside the bounds (used by scripted policies).
   std::array<double, 4> encode(const UavCommand& command) const;
+  // `action` with every UAV's move shortened so that it ends inside the flight region (C1-C3),
+  // a hair inside a wall it would cross, so step() neither clips nor flags it (k[t] = 1). Moves
+  // that stay inside and the power entries are returned unchanged. This is the projection the
+  // scripted policies apply to their own moves; agents use it when `keep_in_region` is set.
+  std::vector<double> keep_in_region(std::span<const double> action) const;
 
   const Scenario& scenario() const { return factory_.scenario(); }
   const Realisation& realisation() const { return realisation_; }
