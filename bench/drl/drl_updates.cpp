@@ -25,7 +25,7 @@ struct Sizes {
 
 Sizes ssmc_sizes() {
   static const Sizes sizes = [] {
-    auto env = make_training_environment("ssmc", "");
+    auto env = make_training_environment("ssmc", "", /*keep_in_region=*/true);
     return Sizes{env->observation_size(), env->action_size(), env->reward_size()};
   }();
   return sizes;

@@ -36,6 +36,7 @@ drl::AgentConfig agent_config(const Cell& cell) {
   config.algorithm = cell.name;
   config.seed = static_cast<std::int64_t>(cell.seed);
   drl::apply_environment_defaults(config, "ssmc");
+  drl::apply_scenario_defaults(config, cell.scenario);
   double learning_rate = std::nan("");
   read_option(cell, "learning_rate", learning_rate);
   if (!std::isnan(learning_rate)) {
@@ -119,7 +120,7 @@ CellResult run_drl_cell(const Cell& cell) {
   drl::pin_threads();
   const DrlCellOptions options = cell_options(cell);
   const drl::AgentConfig config = agent_config(cell);
-  auto env = drl::make_ssmc_training_environment(cell.scenario);
+  auto env = drl::make_ssmc_training_environment(cell.scenario, config.keep_in_region);
   if (env->reward_size() != 2)
     throw std::invalid_argument(
         fmt::format("{}: solver '{}': the drl cell kind needs the two "
@@ -147,7 +148,7 @@ CellResult run_drl_cell(const Cell& cell) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
   env::SsmcEnv played(cell.scenario);
-  drl::AgentPolicy policy(*agent);
+  drl::AgentPolicy policy(*agent, config.keep_in_region);
   const ReferenceRates reference = reference_rates(cell.scenario, cell.seed);
   if (config.weight_conditioned) agent->set_weights(reporting);
   TimedPolicy timed(policy);

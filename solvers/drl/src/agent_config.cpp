@@ -31,6 +31,7 @@ void AgentConfig::describe(FieldList& f) {
   f.real("target_entropy_per_action", target_entropy_per_action, "target entropy / |A|");
   f.reals("weights", weights, "objective weights tau (empty: equal)", 0.0, 1.0);
   f.flag("weight_conditioned", weight_conditioned, "tau as network input, drawn per episode");
+  f.flag("keep_in_region", keep_in_region, "ssmc: moves shortened to stay in the region");
   f.flag("mab", mab, "MAB weight scheme (TransSAC)");
   f.reals("mab_arms", mab_arms, "tau_1 of each arm", 0.0, 1.0);
   f.real("mab_epsilon", mab_epsilon, "epsilon-greedy exploration", 0.0, 1.0);
@@ -175,6 +176,11 @@ void apply_environment_defaults(AgentConfig& config, const std::string& environm
   // at 50 000 steps, seed 1, it lifted SAC's evaluation return from -69.4 to -44.7 and TransSAC's
   // from -193 to -38 (docs/drl.md, "On the ssmc environment"); UTD 4 did no better than 2.
   if (environment == "ssmc") config.gradient_steps = 2;
+}
+
+void apply_scenario_defaults(AgentConfig& config, const Scenario& scenario) {
+  config.discount = scenario.reward.discount;
+  config.keep_in_region = true;
 }
 
 }  // namespace ssmc::drl

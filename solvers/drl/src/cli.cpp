@@ -62,8 +62,10 @@ void run_train(const TrainArguments& a) {
   config.algorithm = a.algorithm;
   config.seed = static_cast<std::int64_t>(a.seed);
   apply_environment_defaults(config, a.environment);
+  if (a.environment == "ssmc")
+    apply_scenario_defaults(config, load_scenario_or_default(a.scenario));
   for (const auto& o : a.overrides) apply_override(config, o);
-  auto env = make_training_environment(a.environment, a.scenario);
+  auto env = make_training_environment(a.environment, a.scenario, config.keep_in_region);
   if (!a.weight.empty()) {
     if (env->reward_size() != 2)
       throw std::invalid_argument("--weight needs an environment with two objectives (--env ssmc)");
@@ -109,17 +111,19 @@ void run_train(const TrainArguments& a) {
 struct Loaded {
   std::unique_ptr<TrainingEnvironment> env;
   std::unique_ptr<Agent> agent;
+  AgentConfig config;
   nlohmann::json state;
 };
 
 Loaded load_trained(const fs::path& checkpoint) {
   Loaded l;
   l.state = read_json(checkpoint / "trainer.json");
-  l.env = make_training_environment(l.state.at("env").get<std::string>(),
-                                    l.state.value("scenario", std::string()));
-  const AgentConfig config = config_from_json(l.state.at("config"));
+  l.config = config_from_json(l.state.at("config"));
+  l.env =
+      make_training_environment(l.state.at("env").get<std::string>(),
+                                l.state.value("scenario", std::string()), l.config.keep_in_region);
   l.agent =
-      make_agent(config, l.env->observation_size(), l.env->action_size(), l.env->reward_size());
+      make_agent(l.config, l.env->observation_size(), l.env->action_size(), l.env->reward_size());
   l.agent->load(checkpoint);
   return l;
 }
@@ -198,7 +202,7 @@ void run_evaluate(const EvaluateArguments& a) {
   const std::size_t episodes = a.episodes;
   const std::string& out = a.out;
   Loaded l = load_trained(checkpoint);
-  const AgentConfig config = config_from_json(l.state.at("config"));
+  const AgentConfig& config = l.config;
   std::vector<std::vector<double>> sweep = {{}};
   if (config.weight_conditioned) sweep = tau_sweep();
   const auto seeds =
@@ -243,7 +247,7 @@ void run_evaluate(const EvaluateArguments& a) {
   std::cout << "front written to " << (fs::path(out) / "front.csv").string() << "\n";
   if (a.trajectories) {
     if (!ssmc) throw std::invalid_argument("--trajectories needs an agent trained on --env ssmc");
-    AgentPolicy policy(*l.agent);
+    AgentPolicy policy(*l.agent, l.config.keep_in_region);
     const fs::path dir(out);
     play_on_seeds(load_scenario_or_default(l.state.value("scenario", std::string())), policy, seeds,
                   &dir);

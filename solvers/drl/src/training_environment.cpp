@@ -11,7 +11,8 @@ namespace ssmc::drl {
 namespace {
 class SsmcTrainingEnvironment final : public TrainingEnvironment {
  public:
-  explicit SsmcTrainingEnvironment(Scenario scenario) : env_(std::move(scenario)) {}
+  SsmcTrainingEnvironment(Scenario scenario, bool keep_in_region)
+      : env_(std::move(scenario)), keep_in_region_(keep_in_region) {}
   std::string name() const override { return "ssmc"; }
   std::size_t observation_size() const override { return env_.observation_size(); }
   std::size_t action_size() const override { return env_.action_size(); }
@@ -19,7 +20,7 @@ class SsmcTrainingEnvironment final : public TrainingEnvironment {
   std::size_t max_episode_steps() const override { return env_.max_episode_steps(); }
   std::vector<double> reset(std::uint64_t seed) override { return env_.reset(seed); }
   TrainingStep step(std::span<const double> action) override {
-    env::SsmcStep s = env_.step(action);
+    env::SsmcStep s = keep_in_region_ ? env_.step(env_.keep_in_region(action)) : env_.step(action);
     const std::vector<double> metrics = {s.info.secrecy_rate_bps_hz, s.info.energy_j,
                                          s.info.any_violation() ? 1.0 : 0.0};
     return {static_cast<env::StepResult&&>(std::move(s)), metrics};
@@ -32,20 +33,24 @@ class SsmcTrainingEnvironment final : public TrainingEnvironment {
 
  private:
   env::SsmcEnv env_;
+  bool keep_in_region_;
 };
 }  // namespace
 
 std::unique_ptr<TrainingEnvironment> make_training_environment(const std::string& name,
-                                                               const std::string& scenario_path) {
+                                                               const std::string& scenario_path,
+                                                               bool keep_in_region) {
   if (name == "pendulum")
     return std::make_unique<GenericTrainingEnvironment<env::Pendulum>>("pendulum", env::Pendulum{});
   if (name == "ssmc")
-    return std::make_unique<SsmcTrainingEnvironment>(load_scenario_or_default(scenario_path));
+    return std::make_unique<SsmcTrainingEnvironment>(load_scenario_or_default(scenario_path),
+                                                     keep_in_region);
   throw std::invalid_argument("--env " + name + ": must be ssmc or pendulum");
 }
 
-std::unique_ptr<TrainingEnvironment> make_ssmc_training_environment(Scenario scenario) {
-  return std::make_unique<SsmcTrainingEnvironment>(std::move(scenario));
+std::unique_ptr<TrainingEnvironment> make_ssmc_training_environment(Scenario scenario,
+                                                                    bool keep_in_region) {
+  return std::make_unique<SsmcTrainingEnvironment>(std::move(scenario), keep_in_region);
 }
 
 }  // namespace ssmc::drl

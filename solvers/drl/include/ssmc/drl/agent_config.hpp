@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ssmc/parameter_table.hpp"
+#include "ssmc/scenario.hpp"
 
 namespace ssmc::drl {
 
@@ -26,7 +27,8 @@ struct AgentConfig {
   double actor_learning_rate = 3e-3;   // paper's best LR (Fig. 5a)
   double critic_learning_rate = 3e-3;  // same LR for every network, as the paper reports one
   std::int64_t batch_size = 128;
-  double discount = 0.9;       // gamma, MODEL.md §7
+  double discount =
+      0.9;  // gamma, the paper's; ssmc: the scenario's [reward] discount, Pendulum 0.99
   double soft_update = 0.005;  // kappa, Table II
   bool normalise_observations =
       true;  // running mean/variance (Welford), see observation_normaliser.hpp
@@ -47,6 +49,13 @@ struct AgentConfig {
   // Weight-conditioned option: tau is an input of actor and critics, drawn per episode (and per
   // sampled transition in updates) uniformly on the simplex; one run then serves every weight.
   bool weight_conditioned = false;
+
+  // ssmc only: every move is shortened to end inside the flight region (C1-C3) before it reaches
+  // the environment (SsmcEnv::keep_in_region), as the scripted policies do with theirs, so the
+  // region penalty k[t] = 0 never fires. On for ssmc (apply_scenario_defaults): learning the region
+  // from that penalty cost SAC 9-17 in return at 50 000 steps (seed 1, docs/drl.md). The replay
+  // keeps the agent's own action; the projection is part of the environment it learns.
+  bool keep_in_region = false;
 
   // MAB weight scheme (Algorithm 3, MODEL.md §8), used by TransSAC when `mab` is true.
   bool mab = true;
@@ -105,5 +114,9 @@ AgentConfig config_from_json(const nlohmann::json& json);
 // Gymnasium benchmark's standard settings (gamma 0.99, SpinningUp / Stable-Baselines3 zoo) and
 // LR 1e-3; on "ssmc" the paper's values stay, with two gradient steps per environment step.
 void apply_environment_defaults(AgentConfig& config, const std::string& environment);
+
+// Defaults an ssmc scenario sets, applied after apply_environment_defaults and before user
+// overrides: the MDP's discount ([reward] discount, gamma of Eq. 19) and keep_in_region.
+void apply_scenario_defaults(AgentConfig& config, const Scenario& scenario);
 
 }  // namespace ssmc::drl

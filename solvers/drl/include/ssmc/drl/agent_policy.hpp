@@ -12,17 +12,20 @@ namespace ssmc::drl {
 
 class AgentPolicy final : public Policy {
  public:
-  explicit AgentPolicy(Agent& agent) : agent_(agent) {}
+  // `keep_in_region`: the agent's AgentConfig::keep_in_region, so it plays as it was trained.
+  AgentPolicy(Agent& agent, bool keep_in_region) : agent_(agent), keep_in_region_(keep_in_region) {}
   std::string name() const override { return agent_.algorithm(); }
   void begin_episode(const env::SsmcEnv&, std::uint64_t seed) override {
     agent_.begin_episode(seed, false);
   }
   std::vector<double> act(const env::SsmcEnv& env) override {
-    return agent_.act(env.observation(), false);
+    const std::vector<double> action = agent_.act(env.observation(), false);
+    return keep_in_region_ ? env.keep_in_region(action) : action;
   }
 
  private:
   Agent& agent_;
+  bool keep_in_region_;
 };
 
 }  // namespace ssmc::drl

@@ -53,10 +53,14 @@ class GenericTrainingEnvironment final : public TrainingEnvironment {
 };
 
 // "pendulum" (Gymnasium Pendulum-v1) or "ssmc" (the paper's MDP on `scenario_path`, the default
-// scenario when empty). Throws std::invalid_argument for another name.
+// scenario when empty). With `keep_in_region` the ssmc environment passes each action through
+// SsmcEnv::keep_in_region before its step (AgentConfig::keep_in_region; Pendulum ignores it).
+// Throws std::invalid_argument for another name.
 std::unique_ptr<TrainingEnvironment> make_training_environment(const std::string& name,
-                                                               const std::string& scenario_path);
+                                                               const std::string& scenario_path,
+                                                               bool keep_in_region);
 // The ssmc environment on a scenario already in memory (sweeps, which hold their grid points).
-std::unique_ptr<TrainingEnvironment> make_ssmc_training_environment(Scenario scenario);
+std::unique_ptr<TrainingEnvironment> make_ssmc_training_environment(Scenario scenario,
+                                                                    bool keep_in_region);
 
 }  // namespace ssmc::drl
