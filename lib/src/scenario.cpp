@@ -125,7 +125,9 @@ void RewardParameters::describe(FieldList& f) {
             0.0, 1.0)
       .flag("paper_literal", paper_literal,
             "Eq. 18 exactly as printed (a violation can raise the energy reward); MODEL.md §7")
-      .real("discount", discount, "γ (Table II)", 0.0, 1.0);
+      .real("discount", discount,
+            "γ the deep-RL agents learn with (Table II: 0.9; 0.95 by default, docs/drl.md)", 0.0,
+            1.0);
 }
 
 void StateParameters::describe(FieldList& f) {

@@ -128,7 +128,10 @@ struct RewardParameters {                     // Eq. 18, MODEL.md §7
   // Eq. 18 as printed multiplies both terms by the penalties, so a violation can *raise* the
   // energy reward. Off by default (MODEL.md §7); on reproduces the paper literally.
   bool paper_literal = false;
-  double discount = 0.9;  // γ (Table II)
+  // γ of Eq. 19, the discount the deep-RL agents learn with. Table II (and MODEL.md §7) give 0.9;
+  // over a 40-slot episode that made SAC and TransSAC short-sighted, 0.95 did better at 50 000
+  // steps (docs/drl.md, "On the ssmc environment"). Evaluations report undiscounted returns.
+  double discount = 0.95;
   void describe(FieldList& f);
 };
 
