@@ -109,3 +109,33 @@ TEST_CASE("the progress line shows steps, episodes, evaluation and rate", "[drl]
   CHECK_THAT(line, Catch::Contains("steps/s"));
   CHECK_THAT(line, Catch::Contains("ETA"));
 }
+
+TEST_CASE("a resumed run refuses hyper-parameters other than its own", "[drl][trainer]") {
+  const fs::path out = fs::temp_directory_path() / "ssmc_drl_trainer_resume_config";
+  fs::remove_all(out);
+  TrainerOptions o;
+  o.total_steps = 200;
+  o.eval_every_episodes = 100;
+  o.out_dir = out;
+  o.progress = false;
+  AgentConfig c = tiny();
+  o.run_info = {{"config", config_to_json(c)}};
+  {
+    InterruptingPendulum env(0);
+    auto agent = make_agent(c, 3, 1, 1);
+    CHECK_FALSE(train(*agent, env, o).interrupted);
+  }
+  o.resume = true;
+  o.total_steps = 400;
+  c.discount = 0.5;
+  o.run_info = {{"config", config_to_json(c)}};
+  InterruptingPendulum env(0);
+  auto agent = make_agent(c, 3, 1, 1);
+  CHECK_THROWS_WITH(train(*agent, env, o),
+                    Catch::Contains("agent parameter discount is 0.5 now but 0.9 in"));
+  c.discount = 0.9;
+  o.run_info = {{"config", config_to_json(c)}};
+  auto same = make_agent(c, 3, 1, 1);
+  CHECK(train(*same, env, o).env_steps == 400);
+  fs::remove_all(out);
+}

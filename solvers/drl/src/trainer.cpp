@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "ssmc/atomic_file.hpp"
+#include "ssmc/drl/agent_config.hpp"
 #include "ssmc/drl/detail/progress_bar.hpp"
 #include "ssmc/drl/scalarisation.hpp"
 #include "ssmc/random.hpp"
@@ -70,6 +71,21 @@ std::string read_text(const fs::path& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// A resumed run must go on with the hyper-parameters it started with: the checkpoint's
+// configuration (keys it predates at their defaults) against the one built now.
+void check_same_config(const nlohmann::json& state, const nlohmann::json& run_info,
+                       const fs::path& checkpoint_dir) {
+  if (!state.contains("config") || !run_info.contains("config")) return;
+  const nlohmann::json then = config_to_json(config_from_json(state.at("config")));
+  const nlohmann::json& now = run_info.at("config");
+  for (auto it = now.begin(); it != now.end(); ++it)
+    if (then.contains(it.key()) && then.at(it.key()) != it.value())
+      throw std::invalid_argument(fmt::format(
+          "--resume: agent parameter {} is {} now but {} in {}: resume with the scenario and "
+          "--set options the run started with",
+          it.key(), it.value().dump(), then.at(it.key()).dump(), checkpoint_dir.string()));
 }
 
 }  // namespace
@@ -158,6 +174,7 @@ TrainingResult train(Agent& agent, TrainingEnvironment& env, const TrainerOption
     if (state.at("env") != env.name())
       throw std::invalid_argument(fmt::format("--resume: the checkpoint was trained on {}, not {}",
                                               state.at("env").get<std::string>(), env.name()));
+    check_same_config(state, options.run_info, checkpoint_dir);
     result.env_steps = state.at("env_steps").get<std::uint64_t>();
     result.episodes = state.at("episodes").get<std::uint64_t>();
     elapsed_before = state.value("elapsed_s", 0.0);
