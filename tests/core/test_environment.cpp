@@ -86,6 +86,8 @@ TEST_CASE("environment: moves out of the region are clipped and flagged", "[env]
 TEST_CASE("environment: keep_in_region shortens only the moves that would leave the region",
           "[env]") {
   SsmcEnv env(near_the_edge());
+  CHECK_THROWS_WITH(env.keep_in_region(std::vector<double>(4, 0.0)),
+                    Catch::Contains("call reset(seed) first"));
   env.reset(1);
   // +20 m north and +5 m up from (75, 40, 68): ends on the walls x = 80 and z = 70, unflagged.
   const std::vector<double> out_north = {1.0, 0.0, 1.0, 0.3};

@@ -103,6 +103,7 @@ std::array<double, 4> SsmcEnv::encode(const UavCommand& c) const {
 }
 
 std::vector<double> SsmcEnv::keep_in_region(std::span<const double> action) const {
+  if (!started_) throw std::invalid_argument("SsmcEnv::keep_in_region: call reset(seed) first");
   if (action.size() != action_size())
     throw std::invalid_argument("SsmcEnv::keep_in_region: action has " +
                                 std::to_string(action.size()) +
