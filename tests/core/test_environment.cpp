@@ -105,6 +105,8 @@ TEST_CASE("environment: keep_in_region shortens only the moves that would leave 
   CHECK(env.keep_in_region(inward) == inward);
   CHECK_THROWS_WITH(env.keep_in_region(std::vector<double>{0.0, 0.0}),
                     Catch::Contains("expected 4 per UAV"));
+  CHECK_THROWS_WITH(env.keep_in_region(std::vector<double>{0.0, std::nan(""), 0.0, 0.0}),
+                    Catch::Contains("SsmcEnv::keep_in_region: action[1] is not finite"));
 
   // From anywhere, with any action, the projected move is never clipped or flagged, and never
   // longer than the requested one on any axis.

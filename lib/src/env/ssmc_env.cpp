@@ -102,12 +102,24 @@ std::array<double, 4> SsmcEnv::encode(const UavCommand& c) const {
           std::clamp(c.displacement_m.z() / v, -1.0, 1.0), std::clamp(p, -1.0, 1.0)};
 }
 
-std::vector<double> SsmcEnv::keep_in_region(std::span<const double> action) const {
-  if (!started_) throw std::invalid_argument("SsmcEnv::keep_in_region: call reset(seed) first");
+void SsmcEnv::check_started(const char* caller) const {
+  if (!started_) throw std::invalid_argument(std::string(caller) + ": call reset(seed) first");
+}
+
+void SsmcEnv::check_action(const char* caller, std::span<const double> action) const {
   if (action.size() != action_size())
-    throw std::invalid_argument("SsmcEnv::keep_in_region: action has " +
+    throw std::invalid_argument(std::string(caller) + ": action has " +
                                 std::to_string(action.size()) +
                                 " entries, expected 4 per UAV = " + std::to_string(action_size()));
+  for (std::size_t k = 0; k < action.size(); ++k)
+    if (!std::isfinite(action[k]))
+      throw std::invalid_argument(std::string(caller) + ": action[" + std::to_string(k) +
+                                  "] is not finite; actions must lie in [-1, 1]");
+}
+
+std::vector<double> SsmcEnv::keep_in_region(std::span<const double> action) const {
+  check_started("SsmcEnv::keep_in_region");
+  check_action("SsmcEnv::keep_in_region", action);
   // Far below a metre, far above the rounding of decode(encode(d)).
   constexpr double kInside_m = 1e-6;
   const auto& reg = scenario().region;
@@ -139,19 +151,13 @@ double SsmcEnv::previous_forward_speed_mps(std::size_t uav) const {
 }
 
 SsmcStep SsmcEnv::step(std::span<const double> action) {
-  if (!started_) throw std::invalid_argument("SsmcEnv::step: call reset(seed) first");
+  check_started("SsmcEnv::step");
   const Scenario& s = scenario();
   const std::size_t T = s.slot_count();
   if (slot_ >= T)
     throw std::invalid_argument("SsmcEnv::step: the episode ended after " + std::to_string(T) +
                                 " slots; call reset(seed)");
-  if (action.size() != action_size())
-    throw std::invalid_argument("SsmcEnv::step: action has " + std::to_string(action.size()) +
-                                " entries, expected 4 per UAV = " + std::to_string(action_size()));
-  for (std::size_t k = 0; k < action.size(); ++k)
-    if (!std::isfinite(action[k]))
-      throw std::invalid_argument("SsmcEnv::step: action[" + std::to_string(k) +
-                                  "] is not finite; actions must lie in [-1, 1]");
+  check_action("SsmcEnv::step", action);
   const std::size_t t = ++slot_;
   const auto& reg = s.region;
   const std::size_t nu = uav_count();

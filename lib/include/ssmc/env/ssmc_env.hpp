@@ -81,8 +81,9 @@ class SsmcEnv {
   std::array<double, 4> encode(const UavCommand& command) const;
   // `action` with every UAV's move shortened so that it ends inside the flight region (C1-C3),
   // a hair inside a wall it would cross, so step() neither clips nor flags it (k[t] = 1). Moves
-  // that stay inside and the power entries are returned unchanged. This is the projection the
-  // scripted policies apply to their own moves; agents use it when `keep_in_region` is set.
+  // that stay inside and the power entries are returned unchanged. The scripted policies' moves
+  // stay inside by construction; agents use this when `keep_in_region` is set. Throws as step()
+  // does before the first reset and for a wrong-sized or non-finite action.
   std::vector<double> keep_in_region(std::span<const double> action) const;
 
   const Scenario& scenario() const { return factory_.scenario(); }
@@ -95,6 +96,10 @@ class SsmcEnv {
 
  private:
   double previous_forward_speed_mps(std::size_t uav) const;
+  // Throw std::invalid_argument naming `caller`: before the first reset; for an action of the
+  // wrong size or with a non-finite entry.
+  void check_started(const char* caller) const;
+  void check_action(const char* caller, std::span<const double> action) const;
 
   RealisationFactory factory_;
   LinkConstants links_;
