@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -62,10 +63,15 @@ void run_train(const TrainArguments& a) {
   config.algorithm = a.algorithm;
   config.seed = static_cast<std::int64_t>(a.seed);
   apply_environment_defaults(config, a.environment);
-  if (a.environment == "ssmc")
-    apply_scenario_defaults(config, load_scenario_or_default(a.scenario));
+  // Read once: the agent's defaults and the environment come from the same scenario.
+  std::optional<Scenario> scenario;
+  if (a.environment == "ssmc") {
+    scenario = load_scenario_or_default(a.scenario);
+    apply_scenario_defaults(config, *scenario);
+  }
   for (const auto& o : a.overrides) apply_override(config, o);
-  auto env = make_training_environment(a.environment, a.scenario, config.keep_in_region);
+  auto env = scenario ? make_ssmc_training_environment(std::move(*scenario), config.keep_in_region)
+                      : make_training_environment(a.environment, a.scenario, config.keep_in_region);
   if (!a.weight.empty()) {
     if (env->reward_size() != 2)
       throw std::invalid_argument("--weight needs an environment with two objectives (--env ssmc)");
