@@ -109,7 +109,9 @@ TEST_CASE("a weight-conditioned agent acts on the weight it is given", "[drl][sa
 }
 
 TEST_CASE("TransSAC with two objectives picks its weights by the MAB", "[drl][transsac][mab]") {
-  auto agent = make_agent(small_config("transsac"), 3, 1, 2);
+  AgentConfig config = small_config("transsac");
+  config.warmup_steps = 0;
+  auto agent = make_agent(config, 3, 1, 2);
   auto* sac = dynamic_cast<SacAgent*>(agent.get());
   REQUIRE(sac != nullptr);
   REQUIRE(sac->mab() != nullptr);
@@ -124,6 +126,32 @@ TEST_CASE("TransSAC with two objectives picks its weights by the MAB", "[drl][tr
   CHECK(sac->mab()->arm(sac->mab()->greedy_arm())[0] == Approx(0.7));
   agent->begin_episode(99, false);
   CHECK(agent->weights()[0] == Approx(0.7));
+}
+
+TEST_CASE("TransSAC's MAB neither draws nor scores an arm in warm-up episodes",
+          "[drl][transsac][mab]") {
+  AgentConfig config = small_config("transsac");
+  config.warmup_steps = 6;
+  auto agent = make_agent(config, 3, 1, 2);
+  auto* sac = dynamic_cast<SacAgent*>(agent.get());
+  REQUIRE(sac->mab() != nullptr);
+  auto scored = [&] {
+    std::size_t n = 0;
+    for (std::size_t c : sac->mab()->counts()) n += c;
+    return n;
+  };
+  // Episodes of two steps: the first three begin inside the warm-up (env steps 0, 2, 4).
+  for (int episode = 0; episode < 8; ++episode) {
+    agent->begin_episode(std::uint64_t(episode), true);
+    const auto w = agent->weights();
+    for (int step = 0; step < 2; ++step) {
+      agent->act(std::vector<double>{0.0, 1.0, 0.0}, true);
+      agent->observe(
+          Transition{{0.0, 1.0, 0.0}, {0.0}, {w[0], 0.0}, {0.0, 1.0, 0.1}, false, step == 1});
+    }
+    agent->end_episode(std::vector<double>{-100.0, -100.0});
+    CHECK(scored() == std::size_t(std::max(0, episode - 2)));
+  }
 }
 
 namespace {

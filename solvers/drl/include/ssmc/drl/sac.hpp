@@ -92,6 +92,7 @@ class SacAgent final : public Agent {
 
   std::vector<double> weights_;
   std::size_t current_arm_ = 0;
+  bool mab_episode_ = false;  // this training episode drew an arm and scores it
   bool training_episode_ = false;
   std::size_t episode_step_ = 0;
   std::uint64_t env_steps_ = 0, gradient_steps_ = 0, episodes_ = 0;
