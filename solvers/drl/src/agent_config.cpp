@@ -18,6 +18,10 @@ void AgentConfig::describe(FieldList& f) {
   f.integer("hidden_depth", hidden_depth, "hidden layers per network", 1, 16);
   f.positive("actor_learning_rate", actor_learning_rate, "Adam step of the actor", 1.0);
   f.positive("critic_learning_rate", critic_learning_rate, "Adam step of the critics", 1.0);
+  f.integer("learning_rate_decay_steps", learning_rate_decay_steps,
+            "environment steps over which the LRs fall linearly (0: constant)", 0);
+  f.real("learning_rate_final_fraction", learning_rate_final_fraction,
+         "LR at the end of the decay / initial LR", 0.0, 1.0);
   f.integer("batch_size", batch_size, "transitions per gradient step", 1);
   f.real("discount", discount, "gamma", 0.0, 1.0);
   f.positive("soft_update", soft_update, "kappa of the target networks", 1.0);

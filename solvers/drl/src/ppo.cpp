@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -11,6 +12,7 @@
 
 #include "ssmc/drl/checkpoint.hpp"
 #include "ssmc/drl/gae.hpp"
+#include "ssmc/drl/learning_rate_schedule.hpp"
 #include "ssmc/drl/mlp.hpp"
 #include "ssmc/drl/observation_normaliser.hpp"
 #include "ssmc/drl/rollout_buffer.hpp"
@@ -110,9 +112,12 @@ class PpoAgent final : public Agent {
 
   void end_episode(std::span<const double>) override { pending_.reset(); }
 
-  UpdateStats maybe_update(std::uint64_t) override {
+  UpdateStats maybe_update(std::uint64_t env_step) override {
     UpdateStats stats;
     if (!rollout_.full()) return stats;
+    const std::array<double, 2> initial = {config_.actor_learning_rate,
+                                           config_.critic_learning_rate};
+    apply_learning_rate_schedule(*optimizer_, initial, env_step, config_);
     update(stats);
     rollout_.clear();
     return stats;

@@ -10,6 +10,7 @@
 #include "ssmc/drl/checkpoint.hpp"
 #include "ssmc/drl/detail/off_policy_updates.hpp"
 #include "ssmc/drl/flat_parameters.hpp"
+#include "ssmc/drl/learning_rate_schedule.hpp"
 #include "ssmc/drl/mlp.hpp"
 #include "ssmc/drl/observation_normaliser.hpp"
 #include "ssmc/drl/replay_buffer.hpp"
@@ -102,6 +103,9 @@ class Td3Agent final : public Agent {
   void end_episode(std::span<const double>) override { episode_step_ = 0; }
 
   UpdateStats maybe_update(std::uint64_t env_step) override {
+    const double actor_lr = config_.actor_learning_rate, critic_lr = config_.critic_learning_rate;
+    apply_learning_rate_schedule(*actor_optimizer_, {&actor_lr, 1}, env_step, config_);
+    apply_learning_rate_schedule(*critic_optimizer_, {&critic_lr, 1}, env_step, config_);
     return detail::run_off_policy_updates(
         env_step, last_env_step_, config_.update_every, config_.warmup_steps,
         config_.gradient_steps, buffer_.size() >= static_cast<std::size_t>(config_.batch_size),

@@ -26,6 +26,11 @@ struct AgentConfig {
   std::int64_t hidden_depth = 2;
   double actor_learning_rate = 3e-3;   // paper's best LR (Fig. 5a)
   double critic_learning_rate = 3e-3;  // same LR for every network, as the paper reports one
+  // Linear decay of both learning rates to learning_rate_final_fraction of their value over the
+  // first learning_rate_decay_steps environment steps (learning_rate_schedule.hpp); 0 = constant,
+  // the paper's schedule (decay over 50 000 steps did not measurably help on ssmc, docs/drl.md).
+  std::int64_t learning_rate_decay_steps = 0;
+  double learning_rate_final_fraction = 0.1;
   std::int64_t batch_size = 128;
   double discount =
       0.9;  // gamma, the paper's; ssmc: the scenario's [reward] discount, Pendulum 0.99
