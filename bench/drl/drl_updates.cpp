@@ -25,7 +25,9 @@ struct Sizes {
 
 Sizes ssmc_sizes() {
   static const Sizes sizes = [] {
-    auto env = make_training_environment("ssmc", "", /*keep_in_region=*/true);
+    AgentConfig config;
+    config.keep_in_region = true;
+    auto env = make_training_environment("ssmc", "", config);
     return Sizes{env->observation_size(), env->action_size(), env->reward_size()};
   }();
   return sizes;

@@ -120,7 +120,7 @@ CellResult run_drl_cell(const Cell& cell) {
   drl::pin_threads();
   const DrlCellOptions options = cell_options(cell);
   const drl::AgentConfig config = agent_config(cell);
-  auto env = drl::make_ssmc_training_environment(cell.scenario, config.keep_in_region);
+  auto env = drl::make_ssmc_training_environment(cell.scenario, config);
   if (env->reward_size() != 2)
     throw std::invalid_argument(
         fmt::format("{}: solver '{}': the drl cell kind needs the two "

@@ -30,7 +30,7 @@ class InterruptingPendulum final : public TrainingEnvironment {
   std::vector<double> reset(std::uint64_t seed) override { return env_.reset(seed); }
   TrainingStep step(std::span<const double> action) override {
     if (++steps_ == interrupt_at_) std::raise(SIGINT);
-    return {env_.step(action), {}};
+    return {env_.step(action), {}, {}};
   }
 
  private:

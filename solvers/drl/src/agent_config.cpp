@@ -36,6 +36,8 @@ void AgentConfig::describe(FieldList& f) {
   f.reals("weights", weights, "objective weights tau (empty: equal)", 0.0, 1.0);
   f.flag("weight_conditioned", weight_conditioned, "tau as network input, drawn per episode");
   f.flag("keep_in_region", keep_in_region, "ssmc: moves shortened to stay in the region");
+  f.flag("energy_shaping", energy_shaping,
+         "ssmc: kinetic and potential energy learned in discount-consistent form");
   f.flag("mab", mab, "MAB weight scheme (TransSAC)");
   f.reals("mab_arms", mab_arms, "tau_1 of each arm", 0.0, 1.0);
   f.real("mab_epsilon", mab_epsilon, "epsilon-greedy exploration", 0.0, 1.0);

@@ -70,8 +70,8 @@ void run_train(const TrainArguments& a) {
     apply_scenario_defaults(config, *scenario);
   }
   for (const auto& o : a.overrides) apply_override(config, o);
-  auto env = scenario ? make_ssmc_training_environment(std::move(*scenario), config.keep_in_region)
-                      : make_training_environment(a.environment, a.scenario, config.keep_in_region);
+  auto env = scenario ? make_ssmc_training_environment(std::move(*scenario), config)
+                      : make_training_environment(a.environment, a.scenario, config);
   if (!a.weight.empty()) {
     if (env->reward_size() != 2)
       throw std::invalid_argument("--weight needs an environment with two objectives (--env ssmc)");
@@ -125,9 +125,8 @@ Loaded load_trained(const fs::path& checkpoint) {
   Loaded l;
   l.state = read_json(checkpoint / "trainer.json");
   l.config = config_from_json(l.state.at("config"));
-  l.env =
-      make_training_environment(l.state.at("env").get<std::string>(),
-                                l.state.value("scenario", std::string()), l.config.keep_in_region);
+  l.env = make_training_environment(l.state.at("env").get<std::string>(),
+                                    l.state.value("scenario", std::string()), l.config);
   l.agent =
       make_agent(l.config, l.env->observation_size(), l.env->action_size(), l.env->reward_size());
   l.agent->load(checkpoint);

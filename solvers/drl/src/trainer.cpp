@@ -109,7 +109,7 @@ EpisodeSummary run_agent_episode(Agent& agent, TrainingEnvironment& env, std::ui
     ++summary.steps;
     const bool done = step.result.done();
     if (training) {
-      agent.observe(Transition{observation, std::move(action), step.result.reward,
+      agent.observe(Transition{observation, std::move(action), step.reward_to_learn(),
                                step.result.observation, step.result.terminated,
                                step.result.truncated});
       ++*env_steps;

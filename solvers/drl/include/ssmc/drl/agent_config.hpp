@@ -61,6 +61,13 @@ struct AgentConfig {
   // from that penalty cost SAC 9-17 in return at 50 000 steps (seed 1, docs/drl.md). The replay
   // keeps the agent's own action; the projection is part of the environment it learns.
   bool keep_in_region = false;
+  // ssmc only: the UAV's kinetic and potential energy terms of Eq. 11 telescope over an episode,
+  // but under a discount gamma < 1 they read as a cost of (1 - gamma) Phi per slot for flying
+  // high or fast (Phi = 1/2 m v^2 + m g (z - z_min); at z_max and gamma 0.95, 0.115 in energy
+  // reward per slot). With this option the agent learns from their discount-consistent form
+  // gamma Phi(s') - Phi(s) (potential-based shaping, Ng et al. 1999), while returns, evaluations
+  // and the MAB keep the MDP's reward. Off: it did not measurably help SAC (docs/drl.md).
+  bool energy_shaping = false;
 
   // MAB weight scheme (Algorithm 3, MODEL.md §8), used by TransSAC when `mab` is true.
   bool mab = true;
