@@ -122,8 +122,7 @@ void SacAgent::begin_episode(std::uint64_t episode_seed, bool training) {
     // Warm-up episodes act uniformly at random whatever the weight: they say nothing about an arm,
     // and scoring them let the luck of one random episode decide which arm the incremental mean
     // (Eq. 29) locked onto for the rest of the run.
-    mab_episode_ = env_steps_ >= static_cast<std::uint64_t>(config_.warmup_steps);
-    if (mab_episode_) {
+    if (episode_began_after_warmup()) {
       current_arm_ = mab_->select(rng_);
       weights_ = mab_->arm(current_arm_);
     }
@@ -248,10 +247,14 @@ void SacAgent::observe(const Transition& t) {
   ++env_steps_;
 }
 
+bool SacAgent::episode_began_after_warmup() const {
+  return env_steps_ - episode_step_ >= static_cast<std::uint64_t>(config_.warmup_steps);
+}
+
 void SacAgent::end_episode(std::span<const double> episode_reward_sum) {
   if (!training_episode_) return;
   ++episodes_;
-  if (mab_ && mab_episode_ && episode_step_ > 0)
+  if (mab_ && episode_began_after_warmup() && episode_step_ > 0)
     mab_->update(current_arm_, mab_->utility(episode_reward_sum, episode_step_));
 }
 

@@ -68,6 +68,8 @@ class SacAgent final : public Agent {
   torch::Tensor condition(std::int64_t batch);
   torch::Tensor sample_simplex(std::int64_t rows, Rng& rng) const;
   TransformerEncoder register_encoder_pair(const TransformerEncoderOptions& options);
+  // Whether this training episode began after the warm-up (the MAB draws and scores only those).
+  bool episode_began_after_warmup() const;
 
   AgentConfig config_;
   std::size_t observation_size_, action_size_, reward_size_;
@@ -92,7 +94,6 @@ class SacAgent final : public Agent {
 
   std::vector<double> weights_;
   std::size_t current_arm_ = 0;
-  bool mab_episode_ = false;  // this training episode drew an arm and scores it
   bool training_episode_ = false;
   std::size_t episode_step_ = 0;
   std::uint64_t env_steps_ = 0, gradient_steps_ = 0, episodes_ = 0;
