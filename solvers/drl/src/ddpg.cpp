@@ -103,9 +103,7 @@ class DdpgAgent final : public Agent {
   void end_episode(std::span<const double>) override { episode_step_ = 0; }
 
   UpdateStats maybe_update(std::uint64_t env_step) override {
-    const double actor_lr = config_.actor_learning_rate, critic_lr = config_.critic_learning_rate;
-    apply_learning_rate_schedule(*actor_optimizer_, {&actor_lr, 1}, env_step, config_);
-    apply_learning_rate_schedule(*critic_optimizer_, {&critic_lr, 1}, env_step, config_);
+    apply_learning_rate_schedule(*actor_optimizer_, *critic_optimizer_, env_step, config_);
     return detail::run_off_policy_updates(
         env_step, last_env_step_, config_.update_every, config_.warmup_steps,
         config_.gradient_steps, buffer_.size() >= static_cast<std::size_t>(config_.batch_size),

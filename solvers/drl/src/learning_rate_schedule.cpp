@@ -51,4 +51,10 @@ void apply_learning_rate_schedule(torch::optim::Optimizer& optimizer,
                                config.learning_rate_final_fraction);
 }
 
+void apply_learning_rate_schedule(torch::optim::Optimizer& actor, torch::optim::Optimizer& critic,
+                                  std::uint64_t env_steps, const AgentConfig& config) {
+  apply_learning_rate_schedule(actor, {&config.actor_learning_rate, 1}, env_steps, config);
+  apply_learning_rate_schedule(critic, {&config.critic_learning_rate, 1}, env_steps, config);
+}
+
 }  // namespace ssmc::drl

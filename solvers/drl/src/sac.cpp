@@ -276,9 +276,7 @@ UpdateStats SacAgent::maybe_update(std::uint64_t env_step) {
       env_steps_ < static_cast<std::uint64_t>(config_.warmup_steps) ||
       env_step % static_cast<std::uint64_t>(config_.update_every) != 0)
     return stats;
-  const double actor_lr = config_.actor_learning_rate, critic_lr = config_.critic_learning_rate;
-  apply_learning_rate_schedule(*actor_optimizer_, {&actor_lr, 1}, env_steps_, config_);
-  apply_learning_rate_schedule(*critic_optimizer_, {&critic_lr, 1}, env_steps_, config_);
+  apply_learning_rate_schedule(*actor_optimizer_, *critic_optimizer_, env_steps_, config_);
   std::array<double, 3> sum{};
   for (std::int64_t g = 0; g < config_.gradient_steps; ++g) {
     const auto losses = gradient_step();

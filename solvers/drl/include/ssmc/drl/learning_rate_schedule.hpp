@@ -28,5 +28,9 @@ void apply_learning_rate_schedule(torch::optim::Optimizer& optimizer,
 void apply_learning_rate_schedule(torch::optim::Optimizer& optimizer,
                                   std::span<const double> initial, std::uint64_t env_steps,
                                   const AgentConfig& config);
+// An actor optimiser from actor_learning_rate and a critic optimiser from critic_learning_rate,
+// one parameter group each (SAC, TransSAC, TD3, DDPG).
+void apply_learning_rate_schedule(torch::optim::Optimizer& actor, torch::optim::Optimizer& critic,
+                                  std::uint64_t env_steps, const AgentConfig& config);
 
 }  // namespace ssmc::drl
