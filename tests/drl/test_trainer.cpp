@@ -55,6 +55,17 @@ std::size_t lines(const fs::path& p) {
   return n;
 }
 
+// Files under `out`, no progress line.
+TrainerOptions quiet_options(const fs::path& out, std::uint64_t total_steps,
+                             std::size_t eval_every_episodes) {
+  TrainerOptions o;
+  o.total_steps = total_steps;
+  o.eval_every_episodes = eval_every_episodes;
+  o.out_dir = out;
+  o.progress = false;
+  return o;
+}
+
 }  // namespace
 
 TEST_CASE("evaluation seeds are fixed and distinct", "[drl][trainer]") {
@@ -66,13 +77,9 @@ TEST_CASE("evaluation seeds are fixed and distinct", "[drl][trainer]") {
 TEST_CASE("Ctrl-C saves a checkpoint, and --resume finishes the run", "[drl][trainer]") {
   const fs::path out = fs::temp_directory_path() / "ssmc_drl_trainer_interrupt";
   fs::remove_all(out);
-  TrainerOptions o;
-  o.total_steps = 1000;
-  o.eval_every_episodes = 2;
+  TrainerOptions o = quiet_options(out, 1000, 2);
   o.eval_episodes = 2;
   o.checkpoint_every_steps = 400;
-  o.out_dir = out;
-  o.progress = false;
   {
     // The environment also plays the 2 x 200 evaluation steps after episode 2: call 1050 is
     // training step 650.
@@ -113,11 +120,7 @@ TEST_CASE("the progress line shows steps, episodes, evaluation and rate", "[drl]
 TEST_CASE("a resumed run refuses hyper-parameters other than its own", "[drl][trainer]") {
   const fs::path out = fs::temp_directory_path() / "ssmc_drl_trainer_resume_config";
   fs::remove_all(out);
-  TrainerOptions o;
-  o.total_steps = 200;
-  o.eval_every_episodes = 100;
-  o.out_dir = out;
-  o.progress = false;
+  TrainerOptions o = quiet_options(out, 200, 100);
   AgentConfig c = tiny();
   o.run_info = {{"config", config_to_json(c)}};
   {
