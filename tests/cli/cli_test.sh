@@ -64,6 +64,9 @@ if "$ssmc" train --help > /dev/null 2>&1; then
   steps=$(sed -n 's/.*"env_steps": \([0-9]*\).*/\1/p' "$work/train/checkpoint/trainer.json")
   "$ssmc" train --algo sac --env pendulum --steps $((steps + 400)) --seed 2 --out "$work/train" --resume --no-progress > /dev/null 2>&1
   check "train: --resume finishes the run" test $? -eq 0
+  check "train: the best validated snapshot is kept" grep -q '"validation_score"' "$work/train/best/trainer.json"
+  "$ssmc" evaluate --checkpoint "$work/train/best" --episodes 1 --out "$work/best-eval" > /dev/null
+  check "evaluate reads the best snapshot" grep -q sac "$work/best-eval/front.csv"
   "$ssmc" evaluate --policy greedy --episodes 1 --out "$work/greedy-eval" > /dev/null
   check "evaluate --policy writes a front" grep -q greedy "$work/greedy-eval/front.csv"
   expect_error "evaluate without a source" "--checkpoint DIR or --policy NAME" -- "$ssmc" evaluate --out "$work/e"

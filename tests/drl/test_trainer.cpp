@@ -2,6 +2,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -55,6 +56,13 @@ std::size_t lines(const fs::path& p) {
   return n;
 }
 
+// An empty folder of that name under the system's temporary folder.
+fs::path fresh_temp_dir(const char* name) {
+  const fs::path p = fs::temp_directory_path() / name;
+  fs::remove_all(p);
+  return p;
+}
+
 // Files under `out`, no progress line.
 TrainerOptions quiet_options(const fs::path& out, std::uint64_t total_steps,
                              std::size_t eval_every_episodes) {
@@ -74,9 +82,84 @@ TEST_CASE("evaluation seeds are fixed and distinct", "[drl][trainer]") {
   CHECK(std::set<std::uint64_t>(a.begin(), a.end()).size() == 10);
 }
 
-TEST_CASE("Ctrl-C saves a checkpoint, and --resume finishes the run", "[drl][trainer]") {
-  const fs::path out = fs::temp_directory_path() / "ssmc_drl_trainer_interrupt";
+TEST_CASE("validation seeds are fixed and apart from the evaluation seeds", "[drl][trainer]") {
+  const auto v = validation_seeds(50), e = evaluation_seeds(1000);
+  CHECK(v == validation_seeds(50));
+  std::set<std::uint64_t> all(e.begin(), e.end());
+  all.insert(v.begin(), v.end());
+  CHECK(all.size() == 1050);
+}
+
+TEST_CASE("DIR/best holds the snapshot with the best validation score", "[drl][trainer]") {
+  const fs::path out = fresh_temp_dir("ssmc_drl_trainer_best");
+  TrainerOptions o = quiet_options(out, 2000, 1);
+  o.eval_episodes = 1;
+  o.validation_episodes = 2;
+  o.run_info = {{"config", config_to_json(tiny())}};
+  const auto env = make_training_environment("pendulum", "", tiny());
+  auto agent = make_agent(tiny(), 3, 1, 1);
+  const TrainingResult r = train(*agent, *env, o);
+
+  // One validation row per evaluation; the flagged rows are the running maxima, the last of
+  // them the snapshot in DIR/best.
+  std::ifstream csv(out / "validation.csv");
+  std::string line;
+  std::getline(csv, line);
+  CHECK(line == "env_steps,episodes,validation_score,best");
+  double running_best = -std::numeric_limits<double>::infinity();
+  std::uint64_t best_steps = 0;
+  std::size_t rows = 0;
+  while (std::getline(csv, line)) {
+    std::istringstream row(line);
+    std::string steps, episodes, score, flag;
+    std::getline(row, steps, ',');
+    std::getline(row, episodes, ',');
+    std::getline(row, score, ',');
+    std::getline(row, flag, ',');
+    const bool better = std::stod(score) > running_best;
+    CHECK(flag == (better ? "1" : "0"));
+    if (better) {
+      running_best = std::stod(score);
+      best_steps = std::stoull(steps);
+    }
+    ++rows;
+  }
+  CHECK(rows == r.evaluations.size());
+  CHECK(rows == 10);
+  CHECK(r.best_validation_score == Approx(running_best));
+  CHECK(r.best_at_env_steps == best_steps);
+
+  // The snapshot replays its score on the validation seeds, and it is not the final agent
+  // unless the final one was the best.
+  const auto state = nlohmann::json::parse(std::ifstream(out / "best" / "trainer.json"));
+  CHECK(state.at("env_steps") == best_steps);
+  CHECK(state.at("validation_score").get<double>() == Approx(running_best));
+  auto best = make_agent(tiny(), 3, 1, 1);
+  best->load(out / "best");
+  const Evaluation replay = evaluate_agent(*best, *env, validation_seeds(2));
+  CHECK(replay.mean_scalarised_return == Approx(running_best).epsilon(1e-9));
   fs::remove_all(out);
+}
+
+TEST_CASE("validation episodes do not change the training", "[drl][trainer]") {
+  auto run = [](std::size_t validation_episodes) {
+    TrainerOptions o = quiet_options({}, 1200, 2);
+    o.eval_episodes = 1;
+    o.validation_episodes = validation_episodes;
+    const auto env = make_training_environment("pendulum", "", tiny());
+    auto agent = make_agent(tiny(), 3, 1, 1);
+    std::vector<double> returns;
+    for (const Evaluation& e : train(*agent, *env, o).evaluations)
+      returns.push_back(e.mean_scalarised_return);
+    return returns;
+  };
+  const std::vector<double> without = run(0), with = run(2);
+  CHECK(without.size() == 3);
+  CHECK(with == without);
+}
+
+TEST_CASE("Ctrl-C saves a checkpoint, and --resume finishes the run", "[drl][trainer]") {
+  const fs::path out = fresh_temp_dir("ssmc_drl_trainer_interrupt");
   TrainerOptions o = quiet_options(out, 1000, 2);
   o.eval_episodes = 2;
   o.checkpoint_every_steps = 400;
@@ -118,8 +201,7 @@ TEST_CASE("the progress line shows steps, episodes, evaluation and rate", "[drl]
 }
 
 TEST_CASE("a resumed run refuses hyper-parameters other than its own", "[drl][trainer]") {
-  const fs::path out = fs::temp_directory_path() / "ssmc_drl_trainer_resume_config";
-  fs::remove_all(out);
+  const fs::path out = fresh_temp_dir("ssmc_drl_trainer_resume_config");
   TrainerOptions o = quiet_options(out, 200, 100);
   AgentConfig c = tiny();
   o.run_info = {{"config", config_to_json(c)}};

@@ -87,6 +87,14 @@ std::vector<double> AgentConfig::resolved_weights(std::size_t reward_size) const
   return weights;
 }
 
+bool AgentConfig::uses_mab(std::size_t reward_size) const {
+  return algorithm == "transsac" && mab && !weight_conditioned && reward_size == 2;
+}
+
+std::vector<double> AgentConfig::judging_weights(std::size_t reward_size) const {
+  return uses_mab(reward_size) ? mab_reference_weights : resolved_weights(reward_size);
+}
+
 namespace {
 bool parse_bool(const std::string& text) {
   if (text == "true" || text == "1" || text == "yes") return true;

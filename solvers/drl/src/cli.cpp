@@ -35,7 +35,7 @@ namespace {
 struct TrainArguments {
   std::string algorithm, environment = "ssmc", scenario, out;
   std::uint64_t steps = 50000, seed = 1, checkpoint_every = 10000;
-  std::size_t eval_every = 10, eval_episodes = 10;
+  std::size_t eval_every = 10, eval_episodes = 10, validation_episodes = 20;
   bool resume = false, weight_conditioned = false, no_progress = false;
   std::vector<double> weight;  // tau_1, at most one
   std::vector<std::string> overrides;
@@ -87,6 +87,8 @@ void run_train(const TrainArguments& a) {
   options.seed = a.seed;
   options.eval_every_episodes = a.eval_every;
   options.eval_episodes = a.eval_episodes;
+  options.validation_episodes = a.validation_episodes;
+  if (!a.weight_conditioned) options.selection_weights = config.judging_weights(env->reward_size());
   options.checkpoint_every_steps = a.checkpoint_every;
   options.out_dir = a.out;
   options.resume = a.resume;
@@ -111,6 +113,10 @@ void run_train(const TrainArguments& a) {
       std::cout << fmt::format(", {} {:.6g}", names[k], e.metric_means[k]);
     std::cout << "\n";
   }
+  if (!std::isnan(r.best_validation_score))
+    std::cout << fmt::format(
+        "best validation score {:.6g} ({} validation episodes) at {} steps: {}/best\n",
+        r.best_validation_score, a.validation_episodes, r.best_at_env_steps, a.out);
   if (r.interrupted) throw CLI::RuntimeError(130);
 }
 
@@ -313,6 +319,9 @@ void add_cli(CLI::App& app) {
                         "episodes between evaluations (default 10)");
   train_cmd->add_option("--eval-episodes", args->eval_episodes,
                         "episodes per evaluation (default 10)");
+  train_cmd->add_option("--validation-episodes", args->validation_episodes,
+                        "episodes on held-out validation seeds per evaluation; the best snapshot "
+                        "goes to DIR/best (default 20, 0: off)");
   train_cmd->add_option("--checkpoint-every", args->checkpoint_every,
                         "steps between checkpoints (default 10000)");
   train_cmd->add_option("--set", args->overrides, "agent parameter key=value (repeatable)");

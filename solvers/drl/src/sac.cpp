@@ -89,7 +89,7 @@ SacAgent::SacAgent(const AgentConfig& config, std::size_t observation_size, std:
 
   // The MAB scheme chooses between weight vectors, so it needs several objectives; with one
   // objective (Pendulum) and with weight-conditioned training it is off.
-  if (transformer_ && config_.mab && !config_.weight_conditioned && reward_size == 2)
+  if (transformer_ && config_.uses_mab(reward_size))
     mab_ = MabWeightScheme::for_two_objectives(config_.mab_arms, config_.mab_epsilon,
                                                config_.mab_reference_weights);
   previous_action_.assign(action_size, 0.0);

@@ -134,6 +134,12 @@ std::vector<std::uint64_t> evaluation_seeds(std::size_t count, std::uint64_t bas
   return seeds;
 }
 
+std::vector<std::uint64_t> validation_seeds(std::size_t count, std::uint64_t base) {
+  std::vector<std::uint64_t> seeds(count);
+  for (std::size_t k = 0; k < count; ++k) seeds[k] = derive_seed(base, "validation", k);
+  return seeds;
+}
+
 Evaluation evaluate_agent(Agent& agent, TrainingEnvironment& env,
                           const std::vector<std::uint64_t>& seeds,
                           const std::vector<double>& weights) {
@@ -163,8 +169,12 @@ TrainingResult train(Agent& agent, TrainingEnvironment& env, const TrainerOption
   const bool files = !options.out_dir.empty();
   const fs::path checkpoint_dir = options.out_dir / "checkpoint";
   const fs::path csv_path = options.out_dir / "evaluations.csv";
+  const bool selecting = options.validation_episodes > 0;
+  const fs::path best_dir = options.out_dir / "best";
+  const fs::path validation_csv_path = options.out_dir / "validation.csv";
   TrainingResult result;
   std::string csv = csv_header(env.reward_size(), env.metric_names());
+  std::string validation_csv = "env_steps,episodes,validation_score,best\n";
   double elapsed_before = 0.0;
 
   if (options.resume) {
@@ -179,6 +189,13 @@ TrainingResult train(Agent& agent, TrainingEnvironment& env, const TrainerOption
     result.episodes = state.at("episodes").get<std::uint64_t>();
     elapsed_before = state.value("elapsed_s", 0.0);
     if (fs::exists(csv_path)) csv = read_text(csv_path);
+    if (selecting && fs::exists(best_dir / "trainer.json")) {
+      const auto best = nlohmann::json::parse(read_text(best_dir / "trainer.json"));
+      result.best_validation_score = best.at("validation_score").get<double>();
+      result.best_at_env_steps = best.at("env_steps").get<std::uint64_t>();
+    }
+    if (selecting && fs::exists(validation_csv_path))
+      validation_csv = read_text(validation_csv_path);
   } else if (files) {
     fs::create_directories(options.out_dir);
   }
@@ -188,9 +205,9 @@ TrainingResult train(Agent& agent, TrainingEnvironment& env, const TrainerOption
     return elapsed_before +
            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   };
-  auto save = [&] {
+  auto save_to = [&](const fs::path& dir, const nlohmann::json& extra) {
     if (!files) return;
-    agent.save(checkpoint_dir);
+    agent.save(dir);
     nlohmann::json state = options.run_info;
     state.update(nlohmann::json{{"env", env.name()},
                                 {"scenario", options.scenario_path},
@@ -200,10 +217,14 @@ TrainingResult train(Agent& agent, TrainingEnvironment& env, const TrainerOption
                                 {"episodes", result.episodes},
                                 {"eval_seed_base", options.eval_seed_base},
                                 {"elapsed_s", elapsed()}});
-    write_file_atomically(checkpoint_dir / "trainer.json", state.dump(2) + "\n");
+    state.update(extra);
+    write_file_atomically(dir / "trainer.json", state.dump(2) + "\n");
   };
+  auto save = [&] { save_to(checkpoint_dir, nlohmann::json::object()); };
   const std::vector<std::uint64_t> seeds =
       evaluation_seeds(options.eval_episodes, options.eval_seed_base);
+  const std::vector<std::uint64_t> held_out =
+      validation_seeds(options.validation_episodes, options.eval_seed_base);
   detail::ProgressBar progress(options.total_steps, result.env_steps, options.progress);
   auto evaluate = [&] {
     std::vector<std::vector<double>> sweep = options.eval_weights;
@@ -220,6 +241,25 @@ TrainingResult train(Agent& agent, TrainingEnvironment& env, const TrainerOption
       result.evaluations.push_back(std::move(e));
     }
     if (files) write_file_atomically(csv_path, csv);
+    if (!selecting) return;
+    double score = 0.0;
+    for (const auto& w : sweep) {
+      const Evaluation v = evaluate_agent(agent, env, held_out, w);
+      score += scalarise(v.mean_reward_sum,
+                         options.selection_weights.empty() ? v.weights : options.selection_weights);
+    }
+    score /= double(sweep.size());
+    const bool best =
+        std::isnan(result.best_validation_score) || score > result.best_validation_score;
+    if (best) {
+      result.best_validation_score = score;
+      result.best_at_env_steps = result.env_steps;
+      save_to(best_dir,
+              {{"validation_score", score}, {"validation_episodes", options.validation_episodes}});
+    }
+    validation_csv +=
+        fmt::format("{},{},{:.17g},{}\n", result.env_steps, result.episodes, score, int(best));
+    if (files) write_file_atomically(validation_csv_path, validation_csv);
   };
 
   std::optional<StopSignalScope> signals;

@@ -108,6 +108,12 @@ struct AgentConfig {
   void validate() const;
   // The weights for reward_size objectives: `weights` if given (size checked), else 1/m each.
   std::vector<double> resolved_weights(std::size_t reward_size) const;
+  // Whether the agent chooses its weights with the MAB: TransSAC with `mab`, two objectives and
+  // no weight conditioning.
+  bool uses_mab(std::size_t reward_size) const;
+  // The weights a fixed-weight agent is judged by: the MAB's reference weights when it uses the
+  // MAB, else its own.
+  std::vector<double> judging_weights(std::size_t reward_size) const;
 };
 
 // Sets the field `key` from its text; throws std::invalid_argument for an unknown key or an

@@ -5,11 +5,15 @@
 // saves a checkpoint first. Output folder layout (docs/drl.md):
 //   DIR/checkpoint/        the agent (checkpoint.hpp) plus trainer.json (counters, env, seeds)
 //   DIR/evaluations.csv    one row per evaluation and weight
+//   DIR/best/              with validation episodes: the snapshot with the best validation
+//                          score (same layout as DIR/checkpoint, plus the score in trainer.json)
+//   DIR/validation.csv     with validation episodes: one row per evaluation
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -36,6 +40,10 @@ EpisodeSummary run_agent_episode(Agent& agent, TrainingEnvironment& env, std::ui
 
 // Fixed evaluation seeds, the same for every run and algorithm: derive_seed(base, "evaluation", k).
 std::vector<std::uint64_t> evaluation_seeds(std::size_t count, std::uint64_t base = 20250101);
+
+// Seeds for choosing the best snapshot: derive_seed(base, "validation", k), a stream apart from
+// the evaluation seeds, so that the episodes which report a snapshot are not those that chose it.
+std::vector<std::uint64_t> validation_seeds(std::size_t count, std::uint64_t base = 20250101);
 
 struct Evaluation {
   std::uint64_t at_env_steps = 0;  // training steps and episodes when it was taken (train())
@@ -66,6 +74,13 @@ struct TrainerOptions {
   // Weights evaluated at each evaluation; empty: the agent's own. Weight-conditioned runs pass
   // a sweep of tau_1 so each evaluation traces a front.
   std::vector<std::vector<double>> eval_weights;
+  // Model selection (early stopping on held-out seeds): with validation_episodes > 0 every
+  // evaluation also plays that many greedy episodes on validation_seeds() and keeps the agent
+  // with the best score in DIR/best. The score is the mean return scalarised with
+  // `selection_weights` (empty: the weights the agent evaluates with), averaged over
+  // eval_weights when those are given.
+  std::size_t validation_episodes = 0;
+  std::vector<double> selection_weights;
   std::string scenario_path;  // recorded in trainer.json for `ssmc evaluate`
   nlohmann::json run_info = nlohmann::json::object();  // merged into trainer.json (the CLI: config)
   // SIGINT/SIGTERM stop training cleanly (checkpoint, then return). Sweeps turn this off: there
@@ -81,6 +96,10 @@ struct TrainingResult {
   std::uint64_t episodes = 0;
   bool interrupted = false;
   std::vector<Evaluation> evaluations;  // of this run (not those before a resume)
+  // With validation episodes: the best score so far (including before a resume) and when the
+  // snapshot in DIR/best was taken; NaN and 0 without.
+  double best_validation_score = std::numeric_limits<double>::quiet_NaN();
+  std::uint64_t best_at_env_steps = 0;
 };
 
 // Runs until options.total_steps environment steps in total (counting those before a resume).
