@@ -138,6 +138,22 @@ TEST_CASE("DIR/best holds the snapshot with the best validation score", "[drl][t
   best->load(out / "best");
   const Evaluation replay = evaluate_agent(*best, *env, validation_seeds(2));
   CHECK(replay.mean_scalarised_return == Approx(running_best).epsilon(1e-9));
+
+  // A resume reads the best score back; a corrupt record is named, not half-read.
+  std::ofstream(out / "best" / "trainer.json") << "{\"validation_score\": ";
+  o.resume = true;
+  o.total_steps = 2200;
+  auto resumed = make_agent(tiny(), 3, 1, 1);
+  CHECK_THROWS_WITH(train(*resumed, *env, o), Catch::Contains("best/trainer.json is corrupt"));
+
+  // A fresh run into the same folder drops the old snapshot before it makes its own.
+  o.resume = false;
+  o.validation_episodes = 0;
+  o.total_steps = 200;
+  auto fresh = make_agent(tiny(), 3, 1, 1);
+  train(*fresh, *env, o);
+  CHECK_FALSE(fs::exists(out / "best"));
+  CHECK_FALSE(fs::exists(out / "validation.csv"));
   fs::remove_all(out);
 }
 

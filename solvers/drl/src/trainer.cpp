@@ -73,6 +73,17 @@ std::string read_text(const fs::path& path) {
   return s.str();
 }
 
+// trainer.json of a checkpoint folder; a missing or unreadable file names itself.
+nlohmann::json read_trainer_json(const fs::path& path) {
+  if (!fs::exists(path))
+    throw std::invalid_argument(path.string() + " is missing (not a training checkpoint?)");
+  try {
+    return nlohmann::json::parse(read_text(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(path.string() + " is corrupt: " + e.what());
+  }
+}
+
 // A resumed run must go on with the hyper-parameters it started with: the checkpoint's
 // configuration (keys it predates at their defaults) against the one built now.
 void check_same_config(const nlohmann::json& state, const nlohmann::json& run_info,
@@ -180,7 +191,7 @@ TrainingResult train(Agent& agent, TrainingEnvironment& env, const TrainerOption
   if (options.resume) {
     if (!files) throw std::invalid_argument("--resume needs --out");
     agent.load(checkpoint_dir);
-    const auto state = nlohmann::json::parse(read_text(checkpoint_dir / "trainer.json"));
+    const auto state = read_trainer_json(checkpoint_dir / "trainer.json");
     if (state.at("env") != env.name())
       throw std::invalid_argument(fmt::format("--resume: the checkpoint was trained on {}, not {}",
                                               state.at("env").get<std::string>(), env.name()));
@@ -190,14 +201,22 @@ TrainingResult train(Agent& agent, TrainingEnvironment& env, const TrainerOption
     elapsed_before = state.value("elapsed_s", 0.0);
     if (fs::exists(csv_path)) csv = read_text(csv_path);
     if (selecting && fs::exists(best_dir / "trainer.json")) {
-      const auto best = nlohmann::json::parse(read_text(best_dir / "trainer.json"));
-      result.best_validation_score = best.at("validation_score").get<double>();
-      result.best_at_env_steps = best.at("env_steps").get<std::uint64_t>();
+      const fs::path path = best_dir / "trainer.json";
+      const auto best = read_trainer_json(path);
+      try {
+        result.best_validation_score = best.at("validation_score").get<double>();
+        result.best_at_env_steps = best.at("env_steps").get<std::uint64_t>();
+      } catch (const nlohmann::json::exception& e) {
+        throw std::invalid_argument(path.string() + " is corrupt: " + e.what());
+      }
     }
     if (selecting && fs::exists(validation_csv_path))
       validation_csv = read_text(validation_csv_path);
   } else if (files) {
     fs::create_directories(options.out_dir);
+    // A fresh run must not leave another run's best snapshot beside its own checkpoint.
+    fs::remove_all(best_dir);
+    fs::remove(validation_csv_path);
   }
 
   const auto started = std::chrono::steady_clock::now();
