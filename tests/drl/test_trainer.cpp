@@ -129,8 +129,8 @@ TEST_CASE("DIR/best holds the snapshot with the best validation score", "[drl][t
   CHECK(r.best_validation_score == Approx(running_best));
   CHECK(r.best_at_env_steps == best_steps);
 
-  // The snapshot replays its score on the validation seeds, and it is not the final agent
-  // unless the final one was the best.
+  // The snapshot's record names its step and score, and the snapshot replays that score on the
+  // validation seeds.
   const auto state = nlohmann::json::parse(std::ifstream(out / "best" / "trainer.json"));
   CHECK(state.at("env_steps") == best_steps);
   CHECK(state.at("validation_score").get<double>() == Approx(running_best));

@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -45,16 +44,6 @@ std::vector<std::vector<double>> tau_sweep() {
   std::vector<std::vector<double>> sweep;
   for (int k = 0; k <= 10; ++k) sweep.push_back(two_objective_weights(k / 10.0));
   return sweep;
-}
-
-nlohmann::json read_json(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path.string() + " is missing (not a training checkpoint?)");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(path.string() + " is corrupt: " + e.what());
-  }
 }
 
 void run_train(const TrainArguments& a) {
@@ -129,7 +118,7 @@ struct Loaded {
 
 Loaded load_trained(const fs::path& checkpoint) {
   Loaded l;
-  l.state = read_json(checkpoint / "trainer.json");
+  l.state = read_trainer_json(checkpoint / "trainer.json");
   l.config = config_from_json(l.state.at("config"));
   l.env = make_training_environment(l.state.at("env").get<std::string>(),
                                     l.state.value("scenario", std::string()), l.config);

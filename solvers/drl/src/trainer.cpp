@@ -73,17 +73,6 @@ std::string read_text(const fs::path& path) {
   return s.str();
 }
 
-// trainer.json of a checkpoint folder; a missing or unreadable file names itself.
-nlohmann::json read_trainer_json(const fs::path& path) {
-  if (!fs::exists(path))
-    throw std::invalid_argument(path.string() + " is missing (not a training checkpoint?)");
-  try {
-    return nlohmann::json::parse(read_text(path));
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(path.string() + " is corrupt: " + e.what());
-  }
-}
-
 // A resumed run must go on with the hyper-parameters it started with: the checkpoint's
 // configuration (keys it predates at their defaults) against the one built now.
 void check_same_config(const nlohmann::json& state, const nlohmann::json& run_info,
@@ -145,6 +134,16 @@ std::vector<std::uint64_t> evaluation_seeds(std::size_t count, std::uint64_t bas
   return seeds;
 }
 
+nlohmann::json read_trainer_json(const fs::path& path) {
+  if (!fs::exists(path))
+    throw std::invalid_argument(path.string() + " is missing (not a training checkpoint?)");
+  try {
+    return nlohmann::json::parse(read_text(path));
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(path.string() + " is corrupt: " + e.what());
+  }
+}
+
 std::vector<std::uint64_t> validation_seeds(std::size_t count, std::uint64_t base) {
   std::vector<std::uint64_t> seeds(count);
   for (std::size_t k = 0; k < count; ++k) seeds[k] = derive_seed(base, "validation", k);
@@ -200,14 +199,14 @@ TrainingResult train(Agent& agent, TrainingEnvironment& env, const TrainerOption
     result.episodes = state.at("episodes").get<std::uint64_t>();
     elapsed_before = state.value("elapsed_s", 0.0);
     if (fs::exists(csv_path)) csv = read_text(csv_path);
-    if (selecting && fs::exists(best_dir / "trainer.json")) {
-      const fs::path path = best_dir / "trainer.json";
-      const auto best = read_trainer_json(path);
+    const fs::path best_json = best_dir / "trainer.json";
+    if (selecting && fs::exists(best_json)) {
+      const auto best = read_trainer_json(best_json);
       try {
         result.best_validation_score = best.at("validation_score").get<double>();
         result.best_at_env_steps = best.at("env_steps").get<std::uint64_t>();
       } catch (const nlohmann::json::exception& e) {
-        throw std::invalid_argument(path.string() + " is corrupt: " + e.what());
+        throw std::invalid_argument(best_json.string() + " is corrupt: " + e.what());
       }
     }
     if (selecting && fs::exists(validation_csv_path))

@@ -45,6 +45,10 @@ std::vector<std::uint64_t> evaluation_seeds(std::size_t count, std::uint64_t bas
 // the evaluation seeds, so that the episodes which report a snapshot are not those that chose it.
 std::vector<std::uint64_t> validation_seeds(std::size_t count, std::uint64_t base = 20250101);
 
+// DIR/checkpoint/trainer.json or DIR/best/trainer.json; throws std::invalid_argument naming the
+// file when it is missing or not valid JSON.
+nlohmann::json read_trainer_json(const std::filesystem::path& path);
+
 struct Evaluation {
   std::uint64_t at_env_steps = 0;  // training steps and episodes when it was taken (train())
   std::uint64_t at_episodes = 0;
