@@ -17,6 +17,7 @@ packages=(
   libsqlite3-dev sqlite3
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libspdlog-dev
   python3 python3-matplotlib python3-pandas python3-numpy jupyter-nbconvert python3-ipykernel python3-nbformat
+  pybind11-dev python3-pybind11 python3-scipy python3-torch
 )
 
 missing=()
