@@ -131,24 +131,7 @@ nlohmann::json read_checkpoint_manifest(const fs::path& dir) {
   if (!fs::exists(path))
     throw std::invalid_argument(
         fmt::format("{} is not a checkpoint: it has no manifest.json", dir.string()));
-  nlohmann::json manifest;
-  try {
-    manifest = nlohmann::json::parse(read_file(path));
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(
-        fmt::format("checkpoint {}: manifest.json is corrupt ({})", dir.string(), e.what()));
-  }
-  if (!manifest.is_object() || manifest.value("format", "") != checkpoint_format)
-    throw std::invalid_argument(
-        fmt::format("{} is not an ssmc deep-RL checkpoint (manifest format is not \"{}\")",
-                    dir.string(), checkpoint_format));
-  if (manifest.value("version", -1) != checkpoint_version)
-    throw std::invalid_argument(fmt::format("checkpoint {} has version {}, this build reads {}",
-                                            dir.string(), manifest.value("version", -1),
-                                            checkpoint_version));
-  if (!manifest.contains("algorithm") || !manifest.contains("files"))
-    throw std::invalid_argument("checkpoint " + dir.string() + ": manifest lacks algorithm/files");
-  return manifest;
+  return parse_checkpoint_manifest(read_file(path), dir);
 }
 
 CheckpointReader::CheckpointReader(fs::path dir, const std::string& expected_algorithm)

@@ -13,14 +13,10 @@
 #include <torch/torch.h>
 #include <nlohmann/json.hpp>
 
+#include "ssmc/drl/checkpoint_manifest.hpp"
 #include "ssmc/random.hpp"
 
 namespace ssmc::drl {
-
-inline constexpr const char* checkpoint_format = "ssmc-drl-checkpoint";
-// 2: SAC, TransSAC, DDPG and TD3 optimisers hold one flat tensor per network set
-// (flat_parameters.hpp).
-inline constexpr int checkpoint_version = 2;
 
 class CheckpointWriter {
  public:
