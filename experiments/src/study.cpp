@@ -232,7 +232,10 @@ Study parse_study(const std::string& text, const std::string& source, bool quick
         study.solvers = std::move(kept);
       } else if (name == "options") {
         if (!node.is_table()) fail(source, "quick.options", "expected a table per solver label");
-        for (auto&& [label, values] : *node.as_table()) {
+        for (auto&& entry : *node.as_table()) {
+          // Not a structured binding: clang before 16 refuses one captured by a lambda (P1091R3).
+          const toml::key& label = entry.first;
+          const toml::node& values = entry.second;
           auto it = std::find_if(study.solvers.begin(), study.solvers.end(),
                                  [&](const auto& s) { return s.label == label.str(); });
           if (it == study.solvers.end() || !values.is_table())
@@ -242,7 +245,10 @@ Study parse_study(const std::string& text, const std::string& source, bool quick
         }
       } else if (name == "solver_grid") {
         if (!node.is_table()) fail(source, "quick.solver_grid", "expected a table per label");
-        for (auto&& [label, values] : *node.as_table()) {
+        for (auto&& entry : *node.as_table()) {
+          // Not a structured binding: clang before 16 refuses one captured by a lambda (P1091R3).
+          const toml::key& label = entry.first;
+          const toml::node& values = entry.second;
           auto it = std::find_if(study.solvers.begin(), study.solvers.end(),
                                  [&](const auto& s) { return s.label == label.str(); });
           if (it == study.solvers.end() || !values.is_table())

@@ -421,8 +421,11 @@ std::int64_t read_integer(const toml::node& n, const FieldSpec& spec, const std:
 void apply_table(const toml::table& table, const FieldList& fields, const std::string& where,
                  const Document& doc) {
   const std::string& source = doc.name;
-  for (auto&& [key_view, node] : table) {
-    const std::string key(key_view.str());
+  for (auto&& entry : table) {
+    // Not a structured binding: the lambdas below capture `node`, which clang before 16 refuses
+    // for a binding (P1091R3), and the fuzz build (docs/reliability.md) is clang 14.
+    const std::string key(entry.first.str());
+    const toml::node& node = entry.second;
     const std::string full = where.empty() ? key : where + "." + key;
     const FieldSpec* spec = nullptr;
     for (const auto& f : fields.fields())
