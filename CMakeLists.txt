@@ -5,6 +5,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -17,6 +18,9 @@ option(SSMC_WITH_MPI "Build MPI support for distributed sweeps" ON)
 # Warnings are a private build setting, never a usage requirement.
 add_library(ssmc_warnings INTERFACE)
 target_compile_options(ssmc_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-deprecated-declarations)
+# Exported only because the static libraries name it (link-only: its options never reach a user).
+set_target_properties(ssmc_warnings PROPERTIES EXPORT_NAME warnings)
+install(TARGETS ssmc_warnings EXPORT ssmcTargets)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
@@ -30,6 +34,8 @@ add_subdirectory(lib)
 add_subdirectory(pareto)
 add_subdirectory(solvers)
 add_subdirectory(experiments)
+
+include(cmake/SsmcPackage.cmake)
 
 if(SSMC_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

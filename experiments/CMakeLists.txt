@@ -35,7 +35,9 @@ if(TARGET ssmc::drl)
 endif()
 add_library(ssmc_experiments ${ssmc_experiments_sources})
 add_library(ssmc::experiments ALIAS ssmc_experiments)
-target_include_directories(ssmc_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(ssmc_experiments
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ssmc_experiments
   PUBLIC ssmc::core ssmc::pareto nlohmann_json::nlohmann_json SQLite::SQLite3
   PRIVATE tomlplusplus::tomlplusplus fmt::fmt Threads::Threads ssmc_warnings)
@@ -57,6 +59,9 @@ if(ssmc_experiments_drl)
   target_link_libraries(ssmc_experiments PRIVATE ssmc::drl)
   target_compile_definitions(ssmc_experiments PRIVATE SSMC_EXPERIMENTS_WITH_DRL=1)
 endif()
+set_target_properties(ssmc_experiments PROPERTIES EXPORT_NAME experiments)  # the CMake package
+install(TARGETS ssmc_experiments EXPORT ssmcTargets)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 add_library(ssmc_experiments_cli src/cli.cpp)
 add_library(ssmc::experiments_cli ALIAS ssmc_experiments_cli)

@@ -4,9 +4,13 @@ file(GLOB ssmc_pareto_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/
 list(FILTER ssmc_pareto_sources EXCLUDE REGEX ".*/src/cli\\.cpp$")
 add_library(ssmc_pareto ${ssmc_pareto_sources})
 add_library(ssmc::pareto ALIAS ssmc_pareto)
-target_include_directories(ssmc_pareto PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(ssmc_pareto PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ssmc_pareto PUBLIC ssmc::core PRIVATE nlohmann_json::nlohmann_json fmt::fmt ssmc_warnings)
 set_target_properties(ssmc_pareto PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(ssmc_pareto PROPERTIES EXPORT_NAME pareto)  # the CMake package
+install(TARGETS ssmc_pareto EXPORT ssmcTargets)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli.cpp)
   add_library(ssmc_pareto_cli ${CMAKE_CURRENT_SOURCE_DIR}/src/cli.cpp)

@@ -34,7 +34,8 @@ set(ssmc_solvers_sources
   src/offline_mode.cpp)
 add_library(ssmc_solvers ${ssmc_solvers_sources})
 add_library(ssmc::solvers ALIAS ssmc_solvers)
-target_include_directories(ssmc_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(ssmc_solvers PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ssmc_solvers
   PUBLIC ssmc::core ssmc::pareto
   PRIVATE ${ssmc_nlopt_target} Pagmo::pagmo PkgConfig::IPOPT fmt::fmt ssmc_warnings)
@@ -44,6 +45,9 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(ssmc_solvers PRIVATE OpenMP::OpenMP_CXX)
   target_compile_definitions(ssmc_solvers PRIVATE SSMC_SOLVERS_WITH_OPENMP=1)
 endif()
+set_target_properties(ssmc_solvers PROPERTIES EXPORT_NAME solvers)  # the CMake package
+install(TARGETS ssmc_solvers EXPORT ssmcTargets)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 # The `ssmc solve` and `ssmc bound` subcommands (linked into the ssmc program by experiments/).
 add_library(ssmc_solvers_cli src/cli.cpp)

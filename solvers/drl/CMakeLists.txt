@@ -6,12 +6,16 @@ file(GLOB ssmc_drl_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.c
 list(FILTER ssmc_drl_sources EXCLUDE REGEX ".*/cli\\.cpp$")
 add_library(ssmc_drl ${ssmc_drl_sources})
 add_library(ssmc::drl ALIAS ssmc_drl)
-target_include_directories(ssmc_drl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(ssmc_drl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ssmc_drl
   PUBLIC ssmc::core ssmc::pareto ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt ${CMAKE_DL_LIBS} ssmc_warnings)
 target_compile_options(ssmc_drl PRIVATE -Wno-unused-parameter)
 set_target_properties(ssmc_drl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(ssmc_drl PROPERTIES EXPORT_NAME drl)  # the CMake package
+install(TARGETS ssmc_drl EXPORT ssmcTargets)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 # The `ssmc train|evaluate|bench` subcommands (CLI11), linked into experiments/app.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli.cpp)
