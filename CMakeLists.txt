@@ -35,6 +35,23 @@ add_subdirectory(pareto)
 add_subdirectory(solvers)
 add_subdirectory(experiments)
 
+# The Python module (python/, docs/python.md), on by default where pybind11 is found. Debian's
+# interpreter unless told otherwise: it is the one with python3-numpy and python3-pandas.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG QUIET)
+set(ssmc_python_default OFF)
+if(pybind11_FOUND AND Python3_FOUND)
+  set(ssmc_python_default ON)
+endif()
+option(SSMC_BUILD_PYTHON "Build the ssmc Python module (pybind11)" ${ssmc_python_default})
+if(SSMC_BUILD_PYTHON)
+  find_package(pybind11 CONFIG REQUIRED)
+  add_subdirectory(python)
+endif()
+
 include(cmake/SsmcPackage.cmake)
 
 if(SSMC_BUILD_BENCHMARKS)

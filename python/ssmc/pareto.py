@@ -1,0 +1,89 @@
+"""The pareto library on numpy arrays (docs/pareto.md): rows are points, columns objectives.
+
+Every function takes minimised objectives; `maximise` (one bool per objective, or None for all
+minimised) negates the maximised columns first, so natural units can be passed as they are, e.g.
+hypervolume(df[["f1_secrecy_bps_hz", "f2_energy_j"]], [0.0, 200.0], maximise=[True, False]).
+"""
+import numpy as np
+
+from ._core import pareto as _p
+
+
+def _minimised(points, maximise):
+    points = np.array(points, dtype=np.float64, ndmin=2)
+    if maximise is not None:
+        sign = np.where(np.asarray(maximise, dtype=bool), -1.0, 1.0)
+        if sign.shape != (points.shape[1],):
+            raise ValueError(f"maximise has {sign.size} entries; the points have "
+                             f"{points.shape[1]} objectives")
+        points = points * sign
+    return points
+
+
+def _reference(reference, maximise):
+    return _minimised(np.asarray(reference, dtype=np.float64)[None, :], maximise)[0]
+
+
+def hypervolume(points, reference, maximise=None) -> float:
+    """Exact hypervolume of `points` bounded by `reference` (which must bound every point)."""
+    return _p.hypervolume(_minimised(points, maximise), _reference(reference, maximise))
+
+
+def exclusive_contributions(points, reference, maximise=None) -> np.ndarray:
+    """HV(all) - HV(all without point i), for each point i."""
+    return _p.exclusive_contributions(_minimised(points, maximise),
+                                      _reference(reference, maximise))
+
+
+def non_dominated_indices(points, maximise=None) -> np.ndarray:
+    """Ascending indices of the points no other point dominates."""
+    return np.asarray(_p.non_dominated_indices(_minimised(points, maximise)), dtype=np.intp)
+
+
+def non_dominated_sort(points, maximise=None) -> list:
+    """Fronts F1, F2, ... of a non-dominated sort, each an array of indices."""
+    return [np.asarray(f, dtype=np.intp)
+            for f in _p.non_dominated_sort(_minimised(points, maximise))]
+
+
+def crowding_distance(points, maximise=None) -> np.ndarray:
+    return _p.crowding_distance(_minimised(points, maximise))
+
+
+def generational_distance(approximation, reference, maximise=None) -> float:
+    return _p.generational_distance(_minimised(approximation, maximise),
+                                    _minimised(reference, maximise))
+
+
+def inverted_generational_distance(approximation, reference, maximise=None) -> float:
+    return _p.inverted_generational_distance(_minimised(approximation, maximise),
+                                             _minimised(reference, maximise))
+
+
+def inverted_generational_distance_plus(approximation, reference, maximise=None) -> float:
+    return _p.inverted_generational_distance_plus(_minimised(approximation, maximise),
+                                                  _minimised(reference, maximise))
+
+
+def additive_epsilon(approximation, reference, maximise=None) -> float:
+    return _p.additive_epsilon(_minimised(approximation, maximise),
+                               _minimised(reference, maximise))
+
+
+def spacing(approximation, maximise=None) -> float:
+    return _p.spacing(_minimised(approximation, maximise))
+
+
+def coverage(a, b, maximise=None) -> float:
+    """C(a, b): the share of b weakly dominated by some point of a."""
+    return _p.coverage(_minimised(a, maximise), _minimised(b, maximise))
+
+
+def front_points(front, feasible_only=True):
+    """(points, maximise) of a read_front DataFrame: its objective columns in natural units and
+    their directions; infeasible rows left out unless feasible_only is False (they never enter a
+    front, as in `ssmc pareto hv`)."""
+    directions = front.attrs["directions"]
+    rows = front[front["feasible"]] if feasible_only else front
+    names = list(directions)
+    return rows[names].to_numpy(dtype=np.float64), [directions[n] == "max" for n in names]
