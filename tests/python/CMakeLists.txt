@@ -6,7 +6,8 @@ if(TARGET ssmc_python)
       SSMC_PROGRAM=$<TARGET_FILE:ssmc>
       SSMC_SOURCE_DIR=${CMAKE_SOURCE_DIR}
       SSMC_TEST_WORK=${CMAKE_CURRENT_BINARY_DIR}/work)
-  foreach(module test_env test_vector_env test_problem test_pareto test_results test_gym)
+  foreach(module test_env test_vector_env test_problem test_pareto test_results test_gym
+          test_sac_example)
     add_test(NAME python.${module}
              COMMAND ${Python3_EXECUTABLE} -m unittest -v ${module}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
