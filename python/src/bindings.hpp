@@ -37,8 +37,8 @@ py::array_t<double> to_array(const std::vector<Eigen::Vector3d>& points);  // sh
 py::array_t<bool> to_array(const std::vector<bool>& values);
 py::array_t<double> to_array(const Eigen::MatrixXd& matrix);  // shape (rows, cols)
 
-// A float64 vector of `expected` entries from any array-like, or ValueError naming `what` and
-// the shape it had (one dimension required; non-finite entries are left to the C++ checks).
+// A float64 vector from any array-like; ValueError naming `what` and the shape it had when it is
+// not one-dimensional (its size and non-finite entries are left to the C++ checks).
 py::array_t<double, py::array::c_style | py::array::forcecast> as_vector(const py::handle& values,
                                                                          const char* what);
 

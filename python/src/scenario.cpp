@@ -70,7 +70,7 @@ py::array_t<double, py::array::c_style | py::array::forcecast> as_vector(const p
     std::string shape = "(";
     for (py::ssize_t k = 0; k < a.ndim(); ++k)
       shape += (k ? ", " : "") + std::to_string(a.shape(k));
-    shape += a.ndim() == 1 ? ",)" : ")";
+    shape += ")";
     throw std::invalid_argument(std::string(what) + ": expected a 1-dimensional array, got shape " +
                                 shape);
   }
