@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "ssmc/experiments/cell_kinds.hpp"
+#include "ssmc/hash.hpp"
 
 namespace ssmc::experiments {
 namespace {
@@ -108,12 +109,7 @@ Cell make_cell(const std::string& experiment, const Scenario& scenario,
 }
 
 std::string hash_text(std::string_view text) {
-  std::uint64_t h = 1469598103934665603ULL;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 1099511628211ULL;
-  }
-  return fmt::format("{:016x}", h);
+  return fnv1a64_hex(text);
 }
 
 std::vector<Cell> expand_cells(const Study& study, std::vector<std::string>* skipped) {

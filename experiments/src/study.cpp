@@ -15,7 +15,7 @@ namespace ssmc::experiments {
 namespace {
 
 [[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& rule) {
-  throw std::invalid_argument(fmt::format("{}: {}: {}", source, key, rule));
+  throw std::invalid_argument(fmt::format("{}: {}: {}", source, shown_in_message(key), rule));
 }
 
 nlohmann::json to_json(const toml::node& node) {

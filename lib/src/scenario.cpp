@@ -1,5 +1,7 @@
 #include "ssmc/scenario.hpp"
 
+#include "ssmc/hash.hpp"
+
 #include <fmt/format.h>
 
 #include <toml++/toml.h>
@@ -434,7 +436,8 @@ void apply_table(const toml::table& table, const FieldList& fields, const std::s
       std::vector<std::string> known;
       for (const auto& f : fields.fields()) known.push_back(f.key);
       throw ScenarioError(fmt::format("{}: {}{}: unknown key; known keys of [{}] are {}", source,
-                                      full, line_of(node), where, fmt::join(known, ", ")));
+                                      shown_in_message(full), line_of(node), where,
+                                      fmt::join(known, ", ")));
     }
     auto type_error = [&](const char* expected) {
       return ScenarioError(fmt::format("{}: {}{}: expected {}, got {}", source, full, line_of(node),
@@ -507,6 +510,38 @@ std::string format_real(double v) {
   return text;
 }
 
+// A TOML basic string: quotes, backslashes and control characters escaped, so that any name
+// reads back as written (TOML 1.0, "String").
+std::string toml_string(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        if (u < 0x20 || u == 0x7F)
+          out += fmt::format("\\u{:04X}", u);
+        else
+          out += c;
+    }
+  }
+  return out + "\"";
+}
+
 void format_value(std::string& out, const FieldSpec& f) {
   std::visit(
       [&](auto* target) {
@@ -518,7 +553,7 @@ void format_value(std::string& out, const FieldSpec& f) {
         } else if constexpr (std::is_same_v<T, bool>) {
           out += *target ? "true" : "false";
         } else if constexpr (std::is_same_v<T, std::string>) {
-          out += fmt::format("\"{}\"", *target);
+          out += toml_string(*target);
         } else {
           std::vector<std::string> values;
           for (double v : *target) values.push_back(format_real(v));
@@ -1088,7 +1123,8 @@ void apply_toml(Scenario& s, const std::string& text, const std::string& source)
       std::vector<std::string> known{"name", "satellite", "uav", "alice", "eve"};
       for (const auto& sec : sections) known.push_back(sec.name);
       throw ScenarioError(fmt::format("{}: {}{}: unknown section; known sections are {}", source,
-                                      key, line_of(node), fmt::join(known, ", ")));
+                                      shown_in_message(key), line_of(node),
+                                      fmt::join(known, ", ")));
     }
     if (!node.is_table())
       throw ScenarioError(
@@ -1127,7 +1163,7 @@ std::string to_toml(const Scenario& scenario, bool with_comments) {
     out +=
         "# ssmc scenario. Units are SI unless the key names them (dBm, dBi, dB, deg).\n"
         "# Every key is optional: a missing key keeps the default shown here.\n";
-  out += fmt::format("name = \"{}\"\n", s.name);
+  out += fmt::format("name = {}\n", toml_string(s.name));
   for (auto& section : single_sections(s))
     emit_section(out, "[" + section.name + "]", section.name, section.fields, with_comments);
   emit_array(out, "satellite", s.satellites, with_comments);
@@ -1138,13 +1174,7 @@ std::string to_toml(const Scenario& scenario, bool with_comments) {
 }
 
 std::string scenario_hash(const Scenario& scenario) {
-  const std::string canonical = to_toml(scenario, false);
-  std::uint64_t h = 0xCBF29CE484222325ULL;
-  for (unsigned char c : canonical) {
-    h ^= c;
-    h *= 0x100000001B3ULL;
-  }
-  return fmt::format("{:016x}", h);
+  return fnv1a64_hex(to_toml(scenario, false));
 }
 
 }  // namespace ssmc

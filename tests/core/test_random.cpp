@@ -30,3 +30,12 @@ TEST_CASE("Rng: uniform and normal moments", "[random]") {
   CHECK(sn / n == Approx(0.0).margin(0.01));
   CHECK(sn2 / n == Approx(1.0).margin(0.01));
 }
+
+TEST_CASE("FNV-1a 64: the published test vectors", "[random][hash]") {
+  // Fowler-Noll-Vo reference values (offset basis for the empty text).
+  STATIC_REQUIRE(ssmc::fnv1a64("") == 0xcbf29ce484222325ULL);
+  CHECK(ssmc::fnv1a64("a") == 0xaf63dc4c8601ec8cULL);
+  CHECK(ssmc::fnv1a64("foobar") == 0x85944171f73967e8ULL);
+  CHECK(ssmc::fnv1a64_hex("a") == "af63dc4c8601ec8c");
+  CHECK(ssmc::fnv1a64_hex("") == "cbf29ce484222325");
+}

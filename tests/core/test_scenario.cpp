@@ -260,3 +260,12 @@ TEST_CASE("scenario check refuses what an episode cannot run", "[scenario]") {
                Contains("region.x_min_m = 0") && Contains("at least 1 m"));
   }
 }
+
+TEST_CASE("scenario: a name with quotes, backslashes and control characters reads back as written",
+          "[scenario]") {
+  ssmc::Scenario s = ssmc::default_scenario();
+  s.name = "Eve's \"quiet\" sea \\ run\n2\t\x01";
+  const std::string text = ssmc::to_toml(s);
+  CHECK(ssmc::parse_scenario(text).name == s.name);
+  CHECK(ssmc::scenario_hash(ssmc::parse_scenario(text)) == ssmc::scenario_hash(s));
+}

@@ -98,3 +98,18 @@ TEST_CASE("every scenario and study file ssmc ships passes the limits", "[toml]"
   }
   CHECK(files > 0);
 }
+
+TEST_CASE("a huge unknown key is named in a short line", "[toml][scenario]") {
+  const std::string key(5 << 20, 'k');
+  std::string message;
+  try {
+    ssmc::parse_scenario("[radio]\n" + key + " = 1\n");
+  } catch (const std::exception& e) {
+    message = e.what();
+  }
+  CHECK(message.size() < 400);
+  CHECK_THAT(message, Catch::Contains("radio.kkkk"));
+  CHECK_THAT(message, Catch::Contains("(5242886 characters)"));  // "radio." and the key
+  CHECK_THAT(message, Catch::Contains("unknown key"));
+  CHECK(ssmc::shown_in_message("short") == "short");
+}

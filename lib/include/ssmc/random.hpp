@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "ssmc/hash.hpp"
+
 namespace ssmc {
 
 constexpr std::uint64_t splitmix64(std::uint64_t& state) noexcept {
@@ -21,12 +23,7 @@ constexpr std::uint64_t splitmix64(std::uint64_t& state) noexcept {
 // FNV-1a of the stream name, mixed with the parent seed and the index.
 constexpr std::uint64_t derive_seed(std::uint64_t seed, std::string_view stream,
                                     std::uint64_t index = 0) noexcept {
-  std::uint64_t h = 0xCBF29CE484222325ULL;
-  for (char c : stream) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001B3ULL;
-  }
-  std::uint64_t state = seed ^ h;
+  std::uint64_t state = seed ^ fnv1a64(stream);
   std::uint64_t a = splitmix64(state);
   state ^= index * 0xD1B54A32D192ED03ULL;
   return a ^ splitmix64(state);

@@ -5,6 +5,7 @@
 // failing with an error. Nothing ssmc reads (scenarios, studies, agent tables) nests deeper than
 // a handful of levels.
 #include <cstddef>
+#include <string>
 #include <string_view>
 
 namespace ssmc {
@@ -25,5 +26,9 @@ inline std::string_view checked_toml(std::string_view text, std::string_view sou
   check_toml_limits(text, source);
   return text;
 }
+
+// A key or value as an error message shows it: whole up to 64 characters, else its first 60 and
+// how long it is ("aaaa... (5242880 characters)"), so a huge unknown key gives one short line.
+std::string shown_in_message(std::string_view text);
 
 }  // namespace ssmc

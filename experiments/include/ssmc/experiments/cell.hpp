@@ -26,7 +26,7 @@ struct Cell {
   std::string key;  // 16 hex digits, unique per (experiment, parameters, solver, seed)
 };
 
-// 64-bit FNV-1a of a text, as 16 hex digits.
+// 64-bit FNV-1a of a text, as 16 hex digits (ssmc/hash.hpp): cell keys and grid-point hashes.
 std::string hash_text(std::string_view text);
 
 // Cartesian products, first axis slowest: for each scenario grid point, each solver, each point of
