@@ -4,10 +4,14 @@
 // point; swarms 20 000 evaluations, population 100, archive 100 (their front is the archive).
 #include <benchmark/benchmark.h>
 
+#include <map>
 #include <string>
 
+#include "ssmc/pareto/hypervolume.hpp"
+#include "ssmc/pareto/point_set.hpp"
 #include "ssmc/solvers/registry.hpp"
 #include "ssmc/solvers/ssmcmop_setup.hpp"
+#include "ssmc/uav_energy.hpp"
 
 namespace {
 
@@ -49,7 +53,63 @@ void BM_front_11_points(benchmark::State& state, const std::string& solver) {
   }
 }
 
+// The SSMCMOP with its Jacobian pattern hidden: what Ipopt factorised before the problem declared
+// its slot structure (every one of the 160 x 161 entries), for a before/after in one run.
+struct DenseSsmcmop {
+  ssmc::problem::Ssmcmop inner;
+  std::string name() const { return "ssmcmop-dense"; }
+  std::size_t dimension() const { return inner.dimension(); }
+  std::size_t objective_count() const { return 2; }
+  std::size_t inequality_count() const { return inner.inequality_count(); }
+  ssmc::problem::Bounds bounds() const { return inner.bounds(); }
+  ssmc::problem::Evaluation evaluate(std::span<const double> x) const { return inner.evaluate(x); }
+  ssmc::problem::EvaluationWithGradient evaluate_with_gradient(std::span<const double> x) const {
+    return inner.evaluate_with_gradient(x);
+  }
+};
+
+// `ssmc solve --solver ipopt|eps-ipopt --points 11` on the clairvoyant SSMCMOP of one seed, with
+// the default options (max_iter 3000 per point): CPU time, evaluations, feasible front points and
+// their hypervolume against (f1 = 0, f2 = 1.1 x hover energy), the report's reference.
+void BM_ipopt_front(benchmark::State& state, const std::string& solver, bool sparse) {
+  const auto seed = static_cast<std::uint64_t>(state.range(0));
+  static std::map<std::uint64_t, ssmc::solvers::SsmcmopSetup> setups;
+  if (!setups.count(seed)) {
+    ssmc::solvers::SolverOptions options;
+    options.points = 11;
+    setups.emplace(seed,
+                   ssmc::solvers::make_ssmcmop_setup(ssmc::default_scenario(), seed, options));
+  }
+  const auto& s = setups.at(seed);
+  const ssmc::problem::Problem problem =
+      sparse ? ssmc::problem::Problem(s.problem) : ssmc::problem::Problem(DenseSsmcmop{s.problem});
+  const ssmc::Scenario& scenario = s.problem.scenario();
+  const double reference[2] = {
+      0.0, 1.1 * ssmc::propulsion_power_w(scenario.propulsion, 0.0) * scenario.time.slot_s};
+  for (auto _ : state) {
+    const auto result = ssmc::solvers::solve(solver, problem, s.options);
+    ssmc::pareto::PointSet feasible(2);
+    for (const auto& p : result.front_points())
+      if (p.feasible) feasible.push_back(p.objectives);
+    state.counters["front_points"] = static_cast<double>(feasible.size());
+    state.counters["evaluations"] = static_cast<double>(result.evaluations);
+    state.counters["hypervolume"] = ssmc::pareto::hypervolume(feasible, reference);
+  }
+}
+
 const bool registered = [] {
+  for (const char* solver : {"ipopt", "eps-ipopt"})
+    for (const bool sparse : {false, true})
+      benchmark::RegisterBenchmark(
+          (std::string("BM_ipopt_front/") + solver + (sparse ? "/sparse" : "/dense")).c_str(),
+          BM_ipopt_front, std::string(solver), sparse)
+          ->ArgName("seed")
+          ->Arg(6)
+          ->Arg(1)
+          ->Arg(2)
+          ->Arg(3)
+          ->Iterations(1)
+          ->Unit(benchmark::kSecond);
   for (const auto& name : ssmc::solvers::solver_names())
     benchmark::RegisterBenchmark(("BM_front_11_points/" + name).c_str(), BM_front_11_points, name)
         ->Iterations(1)

@@ -34,7 +34,7 @@ class Adapter final : public Ipopt::TNLP {
                     IndexStyleEnum& index_style) override {
     n = static_cast<Index>(problem_.dimension());
     m = static_cast<Index>(problem_.constraint_count());
-    nnz_jac_g = n * m;
+    nnz_jac_g = static_cast<Index>(problem_.constraint_jacobian_pattern().size());
     nnz_h_lag = 0;  // limited-memory Hessian: no exact Hessian is ever asked for
     index_style = C_STYLE;
     return true;
@@ -79,17 +79,19 @@ class Adapter final : public Ipopt::TNLP {
 
   bool eval_jac_g(Index n, const Number* x, bool, Index m, Index, Index* i_row, Index* j_col,
                   Number* values) override {
-    if (values == nullptr) {  // structure: dense, row-major
-      for (Index i = 0; i < m; ++i)
-        for (Index j = 0; j < n; ++j) {
-          i_row[i * n + j] = i;
-          j_col[i * n + j] = j;
-        }
+    // The problem's structural nonzeros (a dense pattern when it declares none): MUMPS factors
+    // a KKT matrix with only those, 2.3 % of the dense entries for the SSMCMOP.
+    const problem::JacobianPattern& pattern = problem_.constraint_jacobian_pattern();
+    if (values == nullptr) {
+      for (std::size_t k = 0; k < pattern.size(); ++k) {
+        i_row[k] = static_cast<Index>(pattern.rows[k]);
+        j_col[k] = static_cast<Index>(pattern.cols[k]);
+      }
       return true;
     }
+    (void)m;
     return guarded([&] {
-      problem_.constraint_jacobian(view(n, x),
-                                   std::span<double>(values, static_cast<size_t>(n * m)));
+      problem_.constraint_jacobian_values(view(n, x), std::span<double>(values, pattern.size()));
     });
   }
 

@@ -31,6 +31,13 @@ ScalarisedProblem::ScalarisedProblem(problem::Problem problem, std::vector<doubl
                                   std::to_string(scales_[i]) + " must be finite and > 0");
     if (!caps_.empty() && std::isfinite(caps_[i])) capped_.push_back(i);
   }
+  pattern_ = problem_.inequality_jacobian_pattern();
+  const std::size_t n = problem_.dimension();
+  for (std::size_t k = 0; k < capped_.size(); ++k)
+    for (std::size_t j = 0; j < n; ++j) {
+      pattern_.rows.push_back(problem_.inequality_count() + k);
+      pattern_.cols.push_back(j);
+    }
 }
 
 void ScalarisedProblem::ensure(std::span<const double> x, bool with_gradient) const {
@@ -94,6 +101,24 @@ void ScalarisedProblem::constraint_jacobian(std::span<const double> x,
       out[(rows + k) * n + j] =
           cached_.objective_jacobian(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) /
           scales_[i];
+  }
+}
+
+}  // namespace ssmc::solvers
+
+namespace ssmc::solvers {
+
+void ScalarisedProblem::constraint_jacobian_values(std::span<const double> x,
+                                                   std::span<double> out) const {
+  ensure(x, true);
+  const auto rows = static_cast<std::size_t>(cached_.inequality_jacobian.rows());
+  for (std::size_t k = 0; k < pattern_.size(); ++k) {
+    const std::size_t r = pattern_.rows[k];
+    const auto j = static_cast<Eigen::Index>(pattern_.cols[k]);
+    out[k] = r < rows
+                 ? cached_.inequality_jacobian(static_cast<Eigen::Index>(r), j)
+                 : cached_.objective_jacobian(static_cast<Eigen::Index>(capped_[r - rows]), j) /
+                       scales_[capped_[r - rows]];
   }
 }
 

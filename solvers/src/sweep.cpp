@@ -154,9 +154,12 @@ SolverResult epsilon_constraint_sweep(const problem::Problem& problem, const Loc
   const double eps_low = low.feasible ? low.objectives[1] : high.objectives[1];
   const double eps_high = high.feasible ? high.objectives[1] : low.objectives[1];
   x = low.feasible ? low.decision : high.decision;
+  // The caps lie strictly between the anchors' f2: a cap equal to an anchor's own f2 asks for
+  // that anchor again, with the constraint active at a point the solver cannot move off (it ran
+  // into max_iter there), while the anchors are already on the front.
   for (std::size_t k = 0; k < options.points; ++k) {
-    const double eps = eps_low + (eps_high - eps_low) * static_cast<double>(k) /
-                                     static_cast<double>(options.points - 1);
+    const double eps = eps_low + (eps_high - eps_low) * static_cast<double>(k + 1) /
+                                     static_cast<double>(options.points + 1);
     const std::vector<double> caps{std::numeric_limits<double>::infinity(), eps};
     const SolvedPoint& point =
         solve_point(problem, solver, ScalarisedProblem(problem, {1.0, 0.0}, scales, caps), x,

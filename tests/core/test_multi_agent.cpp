@@ -95,3 +95,19 @@ TEST_CASE("multi-UAV SSMCMOP: dimension 4TU and gradient consistent with values"
     REQUIRE((stacked.row(r) - numeric.row(r)).cwiseAbs().maxCoeff() <
             1e-5 * (1.0 + numeric.row(r).cwiseAbs().maxCoeff()));
 }
+
+TEST_CASE("multi-UAV SSMCMOP: the sparse Jacobian pattern covers the coupling of UAVs in a slot",
+          "[ssmcmop][multi]") {
+  const ssmc::problem::Problem p(ssmc::problem::Ssmcmop(two_uavs_two_eves(false), 3));
+  const auto& pattern = p.inequality_jacobian_pattern();
+  // Speeds and C5 per UAV as for one UAV (twice), C6 and C7 rows see both UAVs' 8 variables.
+  CHECK(pattern.size() == 2 * (158 + 79 + 40) + 40 * 1 * 8 + 40 * 2 * 8);
+  ssmc::Rng rng(5);
+  std::vector<double> x(p.dimension());
+  for (std::size_t i = 0; i < x.size(); ++i)
+    x[i] = rng.uniform(p.bounds().lower[i] + 1, p.bounds().upper[i] - 1);
+  Eigen::MatrixXd J = p.evaluate_with_gradient(x).inequality_jacobian;
+  for (std::size_t k = 0; k < pattern.size(); ++k)
+    J(static_cast<Eigen::Index>(pattern.rows[k]), static_cast<Eigen::Index>(pattern.cols[k])) = 0.0;
+  CHECK(J.cwiseAbs().maxCoeff() == 0.0);
+}

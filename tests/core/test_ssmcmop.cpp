@@ -84,3 +84,57 @@ TEST_CASE("SSMCMOP: replaying a decision vector through the environment gives th
       CHECK(slot.c6_margin_db[0] >= -1e-9);
     }
 }
+
+namespace {
+// Every entry outside the declared pattern is exactly zero in the dense Jacobian (AutoDiff) and in
+// central finite differences, and every entry the pattern lists is nonzero at some point.
+void check_pattern_covers_jacobian(const Problem& p, std::uint64_t rng_seed) {
+  const auto& pattern = p.inequality_jacobian_pattern();
+  Eigen::MatrixXi listed = Eigen::MatrixXi::Zero(static_cast<Eigen::Index>(p.inequality_count()),
+                                                 static_cast<Eigen::Index>(p.dimension()));
+  for (std::size_t k = 0; k < pattern.size(); ++k)
+    listed(static_cast<Eigen::Index>(pattern.rows[k]), static_cast<Eigen::Index>(pattern.cols[k])) =
+        1;
+  Eigen::MatrixXi seen_nonzero = Eigen::MatrixXi::Zero(listed.rows(), listed.cols());
+  ssmc::Rng rng(rng_seed);
+  const auto& b = p.bounds();
+  for (int trial = 0; trial < 3; ++trial) {
+    std::vector<double> x(p.dimension());
+    for (std::size_t i = 0; i < x.size(); ++i)
+      x[i] = rng.uniform(b.lower[i] + 1.0, b.upper[i] - 1.0);
+    const Eigen::MatrixXd J = p.evaluate_with_gradient(x).inequality_jacobian;
+    const Eigen::MatrixXd numeric =
+        ssmc::problem::finite_difference_jacobian(p, x, 1e-6)
+            .bottomRows(static_cast<Eigen::Index>(p.inequality_count()));
+    for (Eigen::Index r = 0; r < J.rows(); ++r)
+      for (Eigen::Index c = 0; c < J.cols(); ++c) {
+        if (listed(r, c) == 0) {
+          INFO("entry (" << r << ", " << c << ") outside the pattern");
+          REQUIRE(J(r, c) == 0.0);
+          REQUIRE(std::abs(numeric(r, c)) < 1e-9);
+        } else if (J(r, c) != 0.0) {
+          seen_nonzero(r, c) = 1;
+        }
+      }
+  }
+  CHECK(seen_nonzero.sum() == listed.sum());
+}
+}  // namespace
+
+TEST_CASE("SSMCMOP: the sparse inequality Jacobian pattern holds every nonzero", "[ssmcmop]") {
+  const Problem p(Ssmcmop(ssmc::default_scenario(), 6));
+  // The counts of the slot structure: 4 T - 2 horizontal-speed, 2 T - 1 vertical-speed, T C5,
+  // 4 T C6 and 4 T C7 entries for T = 40, one UAV, Alice and Eve.
+  CHECK(p.inequality_jacobian_pattern().size() == 158 + 79 + 40 + 160 + 160);
+  check_pattern_covers_jacobian(p, 17);
+}
+
+TEST_CASE("problem: a pattern entry outside the Jacobian or listed twice is refused", "[problem]") {
+  using ssmc::problem::check_pattern;
+  using ssmc::problem::JacobianPattern;
+  CHECK_THROWS_WITH(check_pattern(JacobianPattern{{0, 3}, {1, 0}}, 3, 2, "p"),
+                    Catch::Contains("entry (3, 0) lies outside the 3 x 2 Jacobian"));
+  CHECK_THROWS_WITH(check_pattern(JacobianPattern{{1, 1}, {0, 0}}, 3, 2, "p"),
+                    Catch::Contains("entry (1, 0) is listed twice"));
+  CHECK(ssmc::problem::dense_pattern(3, 2).size() == 6);
+}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_set>
 
 namespace ssmc::problem {
 
@@ -17,6 +18,38 @@ double constraint_violation(const Bounds& bounds, const Evaluation& value,
                   [](double g) { return std::isnan(g); }))
     return std::numeric_limits<double>::infinity();
   return worst;
+}
+
+JacobianPattern dense_pattern(std::size_t rows, std::size_t cols) {
+  JacobianPattern pattern;
+  pattern.rows.reserve(rows * cols);
+  pattern.cols.reserve(rows * cols);
+  for (std::size_t i = 0; i < rows; ++i)
+    for (std::size_t j = 0; j < cols; ++j) {
+      pattern.rows.push_back(i);
+      pattern.cols.push_back(j);
+    }
+  return pattern;
+}
+
+void check_pattern(const JacobianPattern& pattern, std::size_t rows, std::size_t cols,
+                   const std::string& problem_name) {
+  const std::string where = "problem '" + problem_name + "': inequality Jacobian pattern";
+  if (pattern.rows.size() != pattern.cols.size())
+    throw std::invalid_argument(where + " has " + std::to_string(pattern.rows.size()) +
+                                " rows but " + std::to_string(pattern.cols.size()) +
+                                " columns; they must pair up");
+  std::unordered_set<std::size_t> seen;
+  for (std::size_t k = 0; k < pattern.size(); ++k) {
+    const std::size_t i = pattern.rows[k], j = pattern.cols[k];
+    if (i >= rows || j >= cols)
+      throw std::invalid_argument(where + ": entry (" + std::to_string(i) + ", " +
+                                  std::to_string(j) + ") lies outside the " + std::to_string(rows) +
+                                  " x " + std::to_string(cols) + " Jacobian");
+    if (!seen.insert(i * cols + j).second)
+      throw std::invalid_argument(where + ": entry (" + std::to_string(i) + ", " +
+                                  std::to_string(j) + ") is listed twice");
+  }
 }
 
 Eigen::MatrixXd finite_difference_jacobian(const Problem& problem, std::span<const double> x,

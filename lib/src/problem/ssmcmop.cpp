@@ -84,6 +84,38 @@ std::size_t Ssmcmop::inequality_count() const {
   return 2 * slots_ * uavs_ + uavs_ + slots_ * (scenario_.alices.size() + scenario_.eves.size());
 }
 
+JacobianPattern Ssmcmop::inequality_jacobian_pattern() const {
+  JacobianPattern p;
+  auto add = [&](std::size_t row, std::size_t col) {
+    p.rows.push_back(row);
+    p.cols.push_back(col);
+  };
+  const std::size_t na = scenario_.alices.size(), ne = scenario_.eves.size();
+  const std::size_t speed_v0 = slots_ * uavs_, c5_0 = 2 * slots_ * uavs_;
+  const std::size_t c6_0 = c5_0 + uavs_, c7_0 = c6_0 + slots_ * na;
+  for (std::size_t t = 1; t <= slots_; ++t)
+    for (std::size_t u = 0; u < uavs_; ++u) {
+      const std::size_t i = index(t, u, uavs_), row = (t - 1) * uavs_ + u;
+      add(row, i);
+      add(row, i + 1);
+      add(speed_v0 + row, i + 2);
+      add(c5_0 + u, i + 3);
+      if (t == 1) continue;
+      const std::size_t j = index(t - 1, u, uavs_);
+      add(row, j);
+      add(row, j + 1);
+      add(speed_v0 + row, j + 2);
+    }
+  for (std::size_t t = 1; t <= slots_; ++t)
+    for (std::size_t u = 0; u < uavs_; ++u)
+      for (std::size_t k = 0; k < 4; ++k) {
+        const std::size_t col = index(t, u, uavs_) + k;
+        for (std::size_t v = 0; v < na; ++v) add(c6_0 + (t - 1) * na + v, col);
+        for (std::size_t v = 0; v < ne; ++v) add(c7_0 + (t - 1) * ne + v, col);
+      }
+  return p;
+}
+
 Bounds Ssmcmop::bounds() const {
   const auto& reg = scenario_.region;
   Bounds b;

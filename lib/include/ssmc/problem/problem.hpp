@@ -8,7 +8,9 @@
 //   * every objective is minimised (a maximised quantity enters negated, e.g. -f1 of the SSMCMOP);
 //   * inequality constraints are g_i(x) <= 0; a point is feasible when every g_i(x) <= tolerance
 //     and lower <= x <= upper;
-//   * Jacobians are dense, row i holding d(objective_i)/dx (resp. d(g_i)/dx).
+//   * Jacobians are dense, row i holding d(objective_i)/dx (resp. d(g_i)/dx). A problem may also
+//     declare which entries of its inequality Jacobian can be nonzero (SparseJacobianProblem):
+//     solvers that take sparse Jacobians (Ipopt) then pass only those to their linear algebra.
 #include <Eigen/Core>
 #include <concepts>
 #include <cstddef>
@@ -37,6 +39,16 @@ struct EvaluationWithGradient {
   Eigen::MatrixXd inequality_jacobian;  // inequality_count x dimension
 };
 
+// Structural nonzeros of an inequality Jacobian: entry k is (rows[k], cols[k]), in any order and
+// without repeats; an entry not listed is zero at every x.
+struct JacobianPattern {
+  std::vector<std::size_t> rows, cols;
+  std::size_t size() const { return rows.size(); }
+};
+
+// Every entry of a rows x cols matrix, row-major.
+JacobianPattern dense_pattern(std::size_t rows, std::size_t cols);
+
 template <class P>
 concept MultiObjectiveProblem = requires(const P& p, std::span<const double> x) {
   { p.name() } -> std::convertible_to<std::string>;
@@ -52,6 +64,15 @@ concept DifferentiableProblem = MultiObjectiveProblem<P> &&
     requires(const P& p, std::span<const double> x) {
   { p.evaluate_with_gradient(x) } -> std::same_as<EvaluationWithGradient>;
 };
+
+template <class P>
+concept SparseJacobianProblem = DifferentiableProblem<P> && requires(const P& p) {
+  { p.inequality_jacobian_pattern() } -> std::same_as<JacobianPattern>;
+};
+
+// Throws std::invalid_argument when an entry lies outside the rows x cols matrix or repeats.
+void check_pattern(const JacobianPattern& pattern, std::size_t rows, std::size_t cols,
+                   const std::string& problem_name);
 
 // Largest violation of bounds and inequality constraints at x (0 when feasible). Solvers use this
 // to check every point they return with our own code, never trusting a library's feasibility flag.
@@ -72,6 +93,8 @@ class Problem {
   std::size_t inequality_count() const { return self_->inequality_count(); }
   const Bounds& bounds() const { return self_->cached_bounds; }
   bool has_gradient() const { return self_->has_gradient(); }
+  // The declared pattern of a SparseJacobianProblem, else every entry (dense_pattern).
+  const JacobianPattern& inequality_jacobian_pattern() const { return self_->cached_pattern; }
 
   // Throws std::invalid_argument when x has the wrong size.
   Evaluation evaluate(std::span<const double> x) const {
@@ -112,11 +135,21 @@ class Problem {
     virtual Evaluation evaluate(std::span<const double> x) const = 0;
     virtual EvaluationWithGradient evaluate_with_gradient(std::span<const double> x) const = 0;
     Bounds cached_bounds;
+    JacobianPattern cached_pattern;
   };
 
   template <class P>
   struct Model final : Concept {
-    explicit Model(P p) : problem(std::move(p)) { this->cached_bounds = problem.bounds(); }
+    explicit Model(P p) : problem(std::move(p)) {
+      this->cached_bounds = problem.bounds();
+      if constexpr (SparseJacobianProblem<P>) {
+        this->cached_pattern = problem.inequality_jacobian_pattern();
+        check_pattern(this->cached_pattern, problem.inequality_count(), problem.dimension(),
+                      problem.name());
+      } else {
+        this->cached_pattern = dense_pattern(problem.inequality_count(), problem.dimension());
+      }
+    }
     std::string name() const override { return problem.name(); }
     std::size_t dimension() const override { return problem.dimension(); }
     std::size_t objective_count() const override { return problem.objective_count(); }

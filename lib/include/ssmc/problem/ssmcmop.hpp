@@ -17,6 +17,7 @@
 //   T A C6                (I_A,dBm - I_0,dBm) / 10 dB
 //   T E C7                (I_E,dBm - I_0,dBm) / 10 dB   (I_0 less the back-off, if any)
 // (I in dBm of the interference plus 1e-6 of the limit, so that a silent UAV keeps C6/C7 finite.)
+// The inequality Jacobian is sparse by slot (inequality_jacobian_pattern).
 #include <cstdint>
 #include <span>
 #include <string>
@@ -49,6 +50,10 @@ class Ssmcmop {
   Bounds bounds() const;
   Evaluation evaluate(std::span<const double> x) const;
   EvaluationWithGradient evaluate_with_gradient(std::span<const double> x) const;
+  // The slot structure of the inequalities: a speed row of slot t depends on the positions of
+  // slots t-1 and t, C5 on the UAV's powers, a C6/C7 row of slot t on the 4U variables of slot t
+  // (for T = 40, U = A = E = 1: 597 of 25 760 entries).
+  JacobianPattern inequality_jacobian_pattern() const;
 
   double f1(std::span<const double> x) const { return -evaluate(x).objectives[0]; }
   double f2(std::span<const double> x) const { return evaluate(x).objectives[1]; }

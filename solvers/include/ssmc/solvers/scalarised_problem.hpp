@@ -40,6 +40,11 @@ class ScalarisedProblem {
   void objective_gradient(std::span<const double> x, std::span<double> out) const;
   // Row-major constraint_count() x dimension(). Throws std::logic_error without gradient.
   void constraint_jacobian(std::span<const double> x, std::span<double> out) const;
+  // The structural nonzeros of the constraint Jacobian: the problem's pattern, then a dense row
+  // per epsilon cap.
+  const problem::JacobianPattern& constraint_jacobian_pattern() const { return pattern_; }
+  // Writes constraint_jacobian_pattern().size() values, in the pattern's order.
+  void constraint_jacobian_values(std::span<const double> x, std::span<double> out) const;
 
   // Problem evaluations so far (a value and a value-with-gradient count one each).
   long evaluations() const { return evaluations_; }
@@ -52,6 +57,7 @@ class ScalarisedProblem {
   std::vector<double> scales_;
   std::vector<double> caps_;
   std::vector<std::size_t> capped_;  // objectives with a finite cap
+  problem::JacobianPattern pattern_;
 
   mutable long evaluations_ = 0;
   mutable std::vector<double> cached_x_;
