@@ -5,7 +5,9 @@
 #   scripts/fuzz.sh [inputs-per-target] [target...]     default 1000000 inputs, every target
 # Environment: SSMC_FUZZ_JOBS (build jobs, default 1), SSMC_FUZZ_SEED (libFuzzer -seed, default 1),
 # SSMC_FUZZ_TIMEOUT (seconds one input may take before it counts as a hang, default 10),
-# SSMC_FUZZ_SKIP_BUILD=1 (run the targets as built, e.g. while build/fuzz builds the others).
+# SSMC_FUZZ_SKIP_BUILD=1 (run the targets as built, e.g. while build/fuzz builds the others),
+# SSMC_FUZZ_MAX_SECONDS (libFuzzer -max_total_time: stop a target after that long even if it has
+# not run all its inputs; the table then shows how many it ran).
 # Each target starts from its seed corpus (tests/fuzz/corpus/<target>, plus the repository's own
 # studies or fronts) in a fresh work corpus build/fuzz/corpus/<target>; the log of each run is
 # build/fuzz/logs/<target>.log and any crashing or hanging input is in build/fuzz/artifacts/<target>/.
@@ -52,6 +54,7 @@ for target in "${targets[@]}"; do
   # shellcheck disable=SC2046
   "build/fuzz/tests/fuzz/$target" -runs="$runs" -seed="$seed" -max_len="$(max_len "$target")" \
     -timeout="$timeout" -rss_limit_mb=4096 -print_final_stats=1 -artifact_prefix="$artifacts/" \
+    -max_total_time="${SSMC_FUZZ_MAX_SECONDS:-0}" \
     "$work" "tests/fuzz/corpus/$target" $(extra_seeds "$target") >"$log" 2>&1
   rc=$?
   set -e
@@ -62,11 +65,16 @@ for target in "${targets[@]}"; do
   reports=$(grep -cE 'ERROR: (AddressSanitizer|LeakSanitizer|UndefinedBehaviorSanitizer)|runtime error:' "$log" || true)
   hangs=$(grep -c 'ERROR: libFuzzer: timeout' "$log" || true)
   crashes=$(grep -cE 'ERROR: libFuzzer: (deadly signal|out-of-memory|fuzz target exited|malloc)' "$log" || true)
+  # libFuzzer exits 72 when interrupted (SIGINT): the inputs run so far are still counted.
+  if [[ $rc -eq 72 ]] && grep -q 'libFuzzer: run interrupted' "$log"; then
+    rc=0
+    echo "   interrupted"
+  fi
   if [[ $rc -ne 0 && $reports -eq 0 && $hangs -eq 0 && $crashes -eq 0 ]]; then crashes=1; fi
   [[ $rc -eq 0 && $reports -eq 0 && $hangs -eq 0 && $crashes -eq 0 ]] || status=1
   rows+=("$(printf '%-26s %10s %8s %8s %6s %9.1f' "$target" "${inputs:-?}" "$crashes" "$reports" \
     "$hangs" "$seconds")")
-  tail -n 3 "$log"
+  grep -E '^Done|run interrupted|^SUMMARY|Test unit written' "$log" || true
 done
 
 printf '\n%-26s %10s %8s %8s %6s %9s\n' target inputs crashes reports hangs seconds
