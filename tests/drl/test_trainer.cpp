@@ -1,4 +1,5 @@
 
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -139,12 +140,20 @@ TEST_CASE("DIR/best holds the snapshot with the best validation score", "[drl][t
   const Evaluation replay = evaluate_agent(*best, *env, validation_seeds(2));
   CHECK(replay.mean_scalarised_return == Approx(running_best).epsilon(1e-9));
 
-  // A resume reads the best score back; a corrupt record is named, not half-read.
-  std::ofstream(out / "best" / "trainer.json") << "{\"validation_score\": ";
+  // A resume reads the best score back from the checkpoint's record; a damaged one is named, not
+  // half-read.
+  {
+    nlohmann::json state =
+        nlohmann::json::parse(std::ifstream(out / "checkpoint" / "trainer.json"));
+    state["best_validation_score"] = "high";
+    std::ofstream(out / "checkpoint" / "trainer.json") << state.dump();
+  }
   o.resume = true;
   o.total_steps = 2200;
   auto resumed = make_agent(tiny(), 3, 1, 1);
-  CHECK_THROWS_WITH(train(*resumed, *env, o), Catch::Contains("best/trainer.json is corrupt"));
+  CHECK_THROWS_WITH(train(*resumed, *env, o),
+                    Catch::Contains("checkpoint/trainer.json is corrupt: key best_validation_score "
+                                    "= \"high\" must be a number"));
 
   // A fresh run into the same folder drops the old snapshot before it makes its own.
   o.resume = false;
@@ -238,5 +247,144 @@ TEST_CASE("a resumed run refuses hyper-parameters other than its own", "[drl][tr
   o.run_info = {{"config", config_to_json(c)}};
   auto same = make_agent(c, 3, 1, 1);
   CHECK(train(*same, env, o).env_steps == 400);
+  fs::remove_all(out);
+}
+
+namespace {
+
+struct SimulatedCrash {};
+
+// A log CSV without its elapsed_s column (the one wall-clock column).
+std::string without_elapsed(const fs::path& path) {
+  std::ifstream in(path);
+  std::string out, line;
+  bool timed = false;
+  for (bool header = true; std::getline(in, line); header = false) {
+    if (header) timed = line.size() >= 9 && line.substr(line.size() - 9) == "elapsed_s";
+    const auto comma = line.rfind(',');
+    out += (timed && comma != std::string::npos ? line.substr(0, comma) : line) + "\n";
+  }
+  return out;
+}
+
+// The manifest without the digest of tensors.pt: LibTorch writes an optimiser's parameter keys as
+// memory addresses ("params/0": "0x5558..."), so that archive differs byte for byte between two
+// saves of equal tensors. Its tensors are compared through the agent (actions_of) and the logs.
+nlohmann::json manifest_of(const fs::path& dir) {
+  nlohmann::json m = nlohmann::json::parse(std::ifstream(dir / "manifest.json"));
+  m["files"].erase("tensors.pt");
+  return m;
+}
+
+// The deterministic actions of the agent in `dir` on 50 fixed pendulum observations.
+std::vector<double> actions_of(const fs::path& dir) {
+  auto agent = make_agent(tiny(), 3, 1, 1);
+  agent->load(dir);
+  std::vector<double> actions;
+  for (int k = 0; k < 50; ++k) {
+    const double angle = 0.13 * k, velocity = -8.0 + 0.31 * k;
+    const std::vector<double> observation{std::cos(angle), std::sin(angle), velocity};
+    for (double a : agent->act(observation, false)) actions.push_back(a);
+  }
+  return actions;
+}
+
+TrainerOptions resumable_options(const fs::path& out) {
+  TrainerOptions o = quiet_options(out, 1200, 1);
+  o.eval_episodes = 1;
+  o.validation_episodes = 1;
+  o.checkpoint_every_steps = 400;
+  o.handle_signals = false;
+  o.run_info = {{"config", config_to_json(tiny())}};
+  return o;
+}
+
+void train_pendulum(const TrainerOptions& o) {
+  const auto env = make_training_environment("pendulum", "", tiny());
+  auto agent = make_agent(tiny(), 3, 1, 1);
+  train(*agent, *env, o);
+}
+
+}  // namespace
+
+TEST_CASE("a run crashed anywhere, also inside a checkpoint write, resumes to the same result",
+          "[drl][trainer][resume]") {
+  const fs::path reference = fresh_temp_dir("ssmc_drl_resume_reference");
+  train_pendulum(resumable_options(reference));
+  // Checkpoints after episodes 2, 4 and 6; a best snapshot at every evaluation that improves.
+  for (const char* stage : {"agent saved", "trainer.json written", "published"})
+    for (int occurrence : {1, 3, 5}) {
+      INFO("crash at '" << stage << "' #" << occurrence);
+      const fs::path out = fresh_temp_dir("ssmc_drl_resume_crashed");
+      TrainerOptions crashing = resumable_options(out);
+      int seen = 0;
+      crashing.on_checkpoint_stage = [&](const char* s) {
+        if (std::string(s) == stage && ++seen == occurrence) throw SimulatedCrash{};
+      };
+      bool crashed = false;
+      try {
+        train_pendulum(crashing);
+      } catch (const SimulatedCrash&) {
+        crashed = true;
+      }
+      if (!crashed) continue;  // fewer saves than that
+      // What is visible is always whole: a checkpoint folder has its trainer.json.
+      if (fs::exists(out / "checkpoint")) CHECK(fs::exists(out / "checkpoint" / "trainer.json"));
+      if (fs::exists(out / "best")) CHECK(fs::exists(out / "best" / "trainer.json"));
+      TrainerOptions resumed = resumable_options(out);
+      resumed.resume = true;
+      train_pendulum(resumed);
+      CHECK(manifest_of(out / "checkpoint") == manifest_of(reference / "checkpoint"));
+      CHECK(manifest_of(out / "best") == manifest_of(reference / "best"));
+      CHECK(actions_of(out / "checkpoint") == actions_of(reference / "checkpoint"));
+      CHECK(actions_of(out / "best") == actions_of(reference / "best"));
+      CHECK(without_elapsed(out / "evaluations.csv") ==
+            without_elapsed(reference / "evaluations.csv"));
+      CHECK(without_elapsed(out / "validation.csv") ==
+            without_elapsed(reference / "validation.csv"));
+      CHECK(without_elapsed(out / "training.csv") == without_elapsed(reference / "training.csv"));
+      fs::remove_all(out);
+    }
+  fs::remove_all(reference);
+}
+
+TEST_CASE("--resume with no checkpoint yet starts over", "[drl][trainer][resume]") {
+  const fs::path out = fresh_temp_dir("ssmc_drl_resume_none");
+  fs::create_directories(out);
+  TrainerOptions o = resumable_options(out);
+  o.total_steps = 400;
+  o.resume = true;
+  train_pendulum(o);
+  CHECK(fs::exists(out / "checkpoint" / "trainer.json"));
+  fs::remove_all(out);
+}
+
+TEST_CASE("training.csv logs returns, gradient steps and SAC's losses per interval",
+          "[drl][trainer]") {
+  const fs::path out = fresh_temp_dir("ssmc_drl_training_log");
+  TrainerOptions o = quiet_options(out, 800, 2);
+  o.eval_episodes = 1;
+  train_pendulum(o);
+  std::ifstream in(out / "training.csv");
+  std::string line;
+  std::getline(in, line);
+  CHECK(line == "env_steps,episodes,name,value");
+  std::set<std::string> names;
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    std::istringstream row(line);
+    std::string steps, episodes, name, value;
+    std::getline(row, steps, ',');
+    std::getline(row, episodes, ',');
+    std::getline(row, name, ',');
+    std::getline(row, value, ',');
+    names.insert(name);
+    CHECK(std::isfinite(std::stod(value)));
+  }
+  for (const char* name : {"episode_return", "episode_return_1", "gradient_steps", "loss_critic",
+                           "loss_actor", "loss_alpha", "entropy_coefficient", "q_mean"})
+    CHECK(names.count(name) == 1);
+  CHECK(rows >= 2 * 8);  // two intervals of 2 episodes
   fs::remove_all(out);
 }

@@ -171,8 +171,11 @@ AgentConfig config_from_json(const nlohmann::json& json) {
       found = true;
       try {
         std::visit([&](auto* target) { value.get_to(*target); }, f.target);
-      } catch (const nlohmann::json::exception& e) {
-        throw std::invalid_argument(fmt::format("agent configuration {}: {}", key, e.what()));
+      } catch (const nlohmann::json::exception&) {
+        std::string shown = value.dump();
+        if (shown.size() > 60) shown = shown.substr(0, 60) + "...";
+        throw std::invalid_argument(fmt::format(
+            "agent configuration {} = {}: not a value of this parameter's type", key, shown));
       }
     }
     if (!found) throw std::invalid_argument("agent configuration has unknown key \"" + key + "\"");

@@ -2,8 +2,10 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <stdio.h>  // renameat2, RENAME_EXCHANGE (glibc 2.28)
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -15,15 +17,6 @@ namespace ssmc::drl {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string fnv1a64(const std::string& bytes) {
-  std::uint64_t h = 0xCBF29CE484222325ULL;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001B3ULL;
-  }
-  return fmt::format("{:016x}", h);
-}
 
 void write_file_synced(const fs::path& path, const std::string& bytes) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -94,6 +87,12 @@ void CheckpointWriter::add_blob(const std::string& name, std::string bytes) {
 void CheckpointWriter::add_rng(const std::string& name, const Rng& rng) {
   std::string bytes(sizeof(Rng), '\0');
   std::memcpy(bytes.data(), &rng, sizeof(Rng));
+  // Not the tail padding after the last member (whatever the stack held there): equal generators
+  // must give equal checkpoint files, or a resumed run cannot be checked against an uninterrupted
+  // one.
+  constexpr std::size_t used = 4 * sizeof(std::uint64_t) + sizeof(double) + sizeof(bool);
+  static_assert(sizeof(Rng) >= used, "Rng holds its state, the spare normal and its flag");
+  std::fill(bytes.begin() + used, bytes.end(), '\0');
   add_blob("rng." + name, std::move(bytes));
 }
 
@@ -113,17 +112,41 @@ void CheckpointWriter::commit() {
   all["tensors.pt"] = tensors.str();
   for (const auto& [file, bytes] : all) {
     write_file_synced(tmp / file, bytes);
-    files[file] = {{"size", bytes.size()}, {"fnv1a64", fnv1a64(bytes)}};
+    files[file] = {{"size", bytes.size()}, {"fnv1a64", fnv1a64_hex(bytes)}};
   }
   manifest_["files"] = files;
   write_file_synced(tmp / "manifest.json", manifest_.dump(2) + "\n");
   sync_directory(tmp);
 
   fs::remove_all(old);
-  if (fs::exists(dir_)) fs::rename(dir_, old);
-  fs::rename(tmp, dir_);
-  sync_directory(dir_.parent_path().empty() ? fs::path(".") : dir_.parent_path());
-  fs::remove_all(old);
+  publish_directory(tmp, dir_);
+}
+
+void publish_directory(const fs::path& staged, const fs::path& dir) {
+  const fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
+  sync_directory(staged);
+  if (fs::exists(dir)) {
+    // One atomic exchange: at every moment `dir` names either the old or the new folder.
+    if (::renameat2(AT_FDCWD, staged.c_str(), AT_FDCWD, dir.c_str(), RENAME_EXCHANGE) == 0) {
+      sync_directory(parent);
+      fs::remove_all(staged);  // now the previous folder
+    } else if (errno == EINVAL || errno == ENOSYS || errno == ENOTSUP) {
+      // A file system without the exchange (some network ones): two renames, the previous
+      // folder kept as DIR.old until the new one is in place (--resume looks there too).
+      const fs::path old = dir.string() + ".old";
+      fs::remove_all(old);
+      fs::rename(dir, old);
+      fs::rename(staged, dir);
+      sync_directory(parent);
+      fs::remove_all(old);
+    } else {
+      throw std::runtime_error(fmt::format("cannot replace {} by {}: {}", dir.string(),
+                                           staged.string(), std::strerror(errno)));
+    }
+  } else {
+    fs::rename(staged, dir);
+  }
+  sync_directory(parent);
 }
 
 nlohmann::json read_checkpoint_manifest(const fs::path& dir) {
@@ -143,10 +166,10 @@ CheckpointReader::CheckpointReader(fs::path dir, const std::string& expected_alg
   for (const auto& [file, info] : manifest_.at("files").items()) {
     const std::string bytes = read_file(dir_ / file);
     if (bytes.size() != info.at("size").get<std::size_t>() ||
-        fnv1a64(bytes) != info.at("fnv1a64").get<std::string>())
+        fnv1a64_hex(bytes) != info.at("fnv1a64").get<std::string>())
       throw std::invalid_argument(fmt::format(
           "checkpoint {} is corrupt: {} has {} bytes and hash {}, the manifest says {} and {}",
-          dir_.string(), file, bytes.size(), fnv1a64(bytes), info.at("size").dump(),
+          dir_.string(), file, bytes.size(), fnv1a64_hex(bytes), info.at("size").dump(),
           info.at("fnv1a64").get<std::string>()));
   }
   try {

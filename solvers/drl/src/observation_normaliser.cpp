@@ -93,6 +93,28 @@ void ObservationNormaliser::read(std::istream& in) {
   count_ = detail::read_value<std::uint64_t>(in);
   detail::read_vector(in, mean_);
   detail::read_vector(in, m2_);
+  // The hashes catch damage on disk; these catch values no update could have produced.
+  if (!(std::isfinite(clip_) && clip_ > 0.0))
+    throw std::invalid_argument(fmt::format(
+        "observation normaliser in checkpoint: clip = {} must be finite and > 0", clip_));
+  if (mean_.size() != size || m2_.size() != size)
+    throw std::invalid_argument(fmt::format(
+        "observation normaliser in checkpoint: {} means and {} squared sums for {} inputs",
+        mean_.size(), m2_.size(), size));
+  for (std::size_t i = 0; i < size; ++i) {
+    if (!std::isfinite(mean_[i]))
+      throw std::invalid_argument(fmt::format(
+          "observation normaliser in checkpoint: mean[{}] = {} must be finite", i, mean_[i]));
+    if (!(std::isfinite(m2_[i]) && m2_[i] >= 0.0))
+      throw std::invalid_argument(
+          fmt::format("observation normaliser in checkpoint: squared sum[{}] = {} must be finite "
+                      "and >= 0 (a variance)",
+                      i, m2_[i]));
+    if (count_ == 0 && (mean_[i] != 0.0 || m2_[i] != 0.0))
+      throw std::invalid_argument(fmt::format(
+          "observation normaliser in checkpoint: count 0 with mean[{}] = {}, squared sum {}", i,
+          mean_[i], m2_[i]));
+  }
   refresh_tensors();
 }
 

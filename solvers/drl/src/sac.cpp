@@ -277,18 +277,22 @@ UpdateStats SacAgent::maybe_update(std::uint64_t env_step) {
       env_step % static_cast<std::uint64_t>(config_.update_every) != 0)
     return stats;
   apply_learning_rate_schedule(*actor_optimizer_, *critic_optimizer_, env_steps_, config_);
-  std::array<double, 3> sum{};
+  std::array<double, 5> sum{};
   for (std::int64_t g = 0; g < config_.gradient_steps; ++g) {
     const auto losses = gradient_step();
-    for (std::size_t i = 0; i < 3; ++i) sum[i] += losses[i];
+    for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += losses[i];
   }
   stats.gradient_steps = static_cast<std::size_t>(config_.gradient_steps);
   const double n = double(config_.gradient_steps);
-  stats.losses = {{"critic", sum[0] / n}, {"actor", sum[1] / n}, {"alpha", sum[2] / n}};
+  stats.losses = {{"critic", sum[0] / n},
+                  {"actor", sum[1] / n},
+                  {"alpha", sum[2] / n},
+                  {"entropy_coefficient", sum[3] / n},
+                  {"q_mean", sum[4] / n}};
   return stats;
 }
 
-std::array<double, 3> SacAgent::gradient_step() {
+std::array<double, 5> SacAgent::gradient_step() {
   const auto b = config_.batch_size;
   const std::vector<std::size_t> slots = buffer_.sample_slots(std::size_t(b), rng_);
   const ReplayBatch batch = buffer_.gather(slots);
@@ -323,8 +327,8 @@ std::array<double, 3> SacAgent::gradient_step() {
       tanh_gaussian_sample(out[0], log_std, standard_normal(out[0].sizes(), rng_));
   // The critics enter as constants: the loss reaches the actor through the actions only.
   const torch::Tensor q_pi = q_->forward({x_detached, pi.action}, /*frozen=*/true);  // [2, B, M]
-  const torch::Tensor actor_loss =
-      (alpha * pi.log_prob - std::get<0>(scalarise(q_pi, w).min(0))).mean();
+  const torch::Tensor q_min = std::get<0>(scalarise(q_pi, w).min(0));
+  const torch::Tensor actor_loss = (alpha * pi.log_prob - q_min).mean();
   actor_parameters_.zero_grad();
   actor_loss.backward();
   actor_optimizer_->step();
@@ -359,7 +363,8 @@ std::array<double, 3> SacAgent::gradient_step() {
   soft_update(target_parameters_.data(), critic_parameters_.groups(0, transformer_ ? 1 : 0),
               config_.soft_update);
   ++gradient_steps_;
-  return {critic_loss.item<double>(), actor_loss.item<double>(), alpha_loss_value};
+  return {critic_loss.item<double>(), actor_loss.item<double>(), alpha_loss_value, alpha,
+          q_min.detach().mean().item<double>()};
 }
 
 void SacAgent::save(const std::filesystem::path& dir) const {

@@ -6,13 +6,17 @@
 #include <cmath>
 #include <csignal>
 #include <fstream>
+#include <iostream>
 #include <limits>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "ssmc/atomic_file.hpp"
 #include "ssmc/drl/agent_config.hpp"
+#include "ssmc/drl/checkpoint.hpp"
 #include "ssmc/drl/detail/progress_bar.hpp"
 #include "ssmc/drl/scalarisation.hpp"
 #include "ssmc/random.hpp"
@@ -78,7 +82,13 @@ std::string read_text(const fs::path& path) {
 void check_same_config(const nlohmann::json& state, const nlohmann::json& run_info,
                        const fs::path& checkpoint_dir) {
   if (!state.contains("config") || !run_info.contains("config")) return;
-  const nlohmann::json then = config_to_json(config_from_json(state.at("config")));
+  nlohmann::json then;
+  try {
+    then = config_to_json(config_from_json(state.at("config")));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(
+        fmt::format("{} is corrupt: {}", (checkpoint_dir / "trainer.json").string(), e.what()));
+  }
   const nlohmann::json& now = run_info.at("config");
   for (auto it = now.begin(); it != now.end(); ++it)
     if (then.contains(it.key()) && then.at(it.key()) != it.value())
@@ -86,6 +96,109 @@ void check_same_config(const nlohmann::json& state, const nlohmann::json& run_in
           "--resume: agent parameter {} is {} now but {} in {}: resume with the scenario and "
           "--set options the run started with",
           it.key(), it.value().dump(), then.at(it.key()).dump(), checkpoint_dir.string()));
+}
+
+// state[key] as a T, or std::invalid_argument naming the file, the key and what it holds (a
+// tampered or damaged trainer.json is named, never a raw JSON library message).
+template <class T>
+T trainer_field(const nlohmann::json& state, const char* key, const fs::path& file) {
+  if (!state.is_object() || !state.contains(key))
+    throw std::invalid_argument(fmt::format("{} is corrupt: it has no key {}", file.string(), key));
+  const nlohmann::json& value = state.at(key);
+  const bool fits = std::is_same_v<T, std::string>     ? value.is_string()
+                    : std::is_same_v<T, std::uint64_t> ? value.is_number_unsigned()
+                                                       : value.is_number();
+  if (!fits)
+    throw std::invalid_argument(fmt::format("{} is corrupt: key {} = {} must be {}", file.string(),
+                                            key, value.dump(),
+                                            std::is_same_v<T, std::string>     ? "a string"
+                                            : std::is_same_v<T, std::uint64_t> ? "a count"
+                                                                               : "a number"));
+  return value.get<T>();
+}
+
+// The training episodes of one logging interval: their returns, the agent's updates and losses.
+class TrainingInterval {
+ public:
+  void add(const EpisodeSummary& e, double scalarised_return) {
+    ++episodes_;
+    scalarised_ += scalarised_return;
+    if (returns_.size() < e.reward_sum.size()) returns_.resize(e.reward_sum.size(), 0.0);
+    for (std::size_t m = 0; m < e.reward_sum.size(); ++m) returns_[m] += e.reward_sum[m];
+    updates_ += e.updates;
+    gradient_steps_ += e.gradient_steps;
+    for (const auto& [name, sum] : e.loss_sums) losses_[name] += sum;
+  }
+  // A checkpoint carries the open interval, so that a resumed run logs what an uninterrupted one
+  // does.
+  nlohmann::json to_json() const {
+    return {{"episodes", episodes_},     {"updates", updates_}, {"gradient_steps", gradient_steps_},
+            {"scalarised", scalarised_}, {"returns", returns_}, {"losses", losses_}};
+  }
+  static TrainingInterval from_json(const nlohmann::json& j, const fs::path& file) {
+    TrainingInterval t;
+    try {
+      t.episodes_ = j.at("episodes").get<std::size_t>();
+      t.updates_ = j.at("updates").get<std::size_t>();
+      t.gradient_steps_ = j.at("gradient_steps").get<std::size_t>();
+      t.scalarised_ = j.at("scalarised").get<double>();
+      t.returns_ = j.at("returns").get<std::vector<double>>();
+      t.losses_ = j.at("losses").get<std::map<std::string, double>>();
+    } catch (const nlohmann::json::exception&) {
+      throw std::invalid_argument(
+          fmt::format("{} is corrupt: training_interval = {} is not a training log interval",
+                      file.string(), j.dump().substr(0, 80)));
+    }
+    return t;
+  }
+  // Rows "env_steps,episodes,name,value" of the means since the last call; starts a new interval.
+  std::string rows(std::uint64_t env_steps, std::uint64_t episodes) {
+    std::string out;
+    auto row = [&](const std::string& name, double value) {
+      out += fmt::format("{},{},{},{:.9g}\n", env_steps, episodes, name, value);
+    };
+    if (episodes_ > 0) {
+      const double n = static_cast<double>(episodes_);
+      row("episode_return", scalarised_ / n);
+      for (std::size_t m = 0; m < returns_.size(); ++m)
+        row(fmt::format("episode_return_{}", m + 1), returns_[m] / n);
+    }
+    row("gradient_steps", static_cast<double>(gradient_steps_));
+    if (updates_ > 0)
+      for (const auto& [name, sum] : losses_)
+        row(name == "entropy_coefficient" || name == "q_mean" ? name : "loss_" + name,
+            sum / static_cast<double>(updates_));
+    *this = TrainingInterval();
+    return out;
+  }
+
+ private:
+  std::size_t episodes_ = 0, updates_ = 0, gradient_steps_ = 0;
+  double scalarised_ = 0.0;
+  std::vector<double> returns_;
+  std::map<std::string, double> losses_;
+};
+
+// The rows of a log CSV (first column env_steps) that were written at or before `env_steps`: the
+// log as it stood when the checkpoint of that step was saved (every later row is written again by
+// the resumed run).
+std::string rows_up_to(const std::string& csv, std::uint64_t env_steps) {
+  std::istringstream in(csv);
+  std::string out, line;
+  if (!std::getline(in, line)) return out;
+  out = line + "\n";
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const std::string first = line.substr(0, line.find(','));
+    std::uint64_t steps = 0;
+    try {
+      steps = std::stoull(first);
+    } catch (const std::exception&) {
+      continue;  // a torn last line of a run killed mid-write
+    }
+    if (steps <= env_steps) out += line + "\n";
+  }
+  return out;
 }
 
 }  // namespace
@@ -113,7 +226,12 @@ EpisodeSummary run_agent_episode(Agent& agent, TrainingEnvironment& env, std::ui
                                step.result.observation, step.result.terminated,
                                step.result.truncated});
       ++*env_steps;
-      agent.maybe_update(*env_steps);
+      const UpdateStats stats = agent.maybe_update(*env_steps);
+      if (stats.gradient_steps > 0) {
+        ++summary.updates;
+        summary.gradient_steps += stats.gradient_steps;
+        for (const auto& [name, value] : stats.losses) summary.loss_sums[name] += value;
+      }
     }
     observation = std::move(step.result.observation);
     if (done) break;
@@ -128,12 +246,6 @@ EpisodeSummary run_agent_episode(Agent& agent, TrainingEnvironment& env, std::ui
   return summary;
 }
 
-std::vector<std::uint64_t> evaluation_seeds(std::size_t count, std::uint64_t base) {
-  std::vector<std::uint64_t> seeds(count);
-  for (std::size_t k = 0; k < count; ++k) seeds[k] = derive_seed(base, "evaluation", k);
-  return seeds;
-}
-
 nlohmann::json read_trainer_json(const fs::path& path) {
   if (!fs::exists(path))
     throw std::invalid_argument(path.string() + " is missing (not a training checkpoint?)");
@@ -142,12 +254,6 @@ nlohmann::json read_trainer_json(const fs::path& path) {
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument(path.string() + " is corrupt: " + e.what());
   }
-}
-
-std::vector<std::uint64_t> validation_seeds(std::size_t count, std::uint64_t base) {
-  std::vector<std::uint64_t> seeds(count);
-  for (std::size_t k = 0; k < count; ++k) seeds[k] = derive_seed(base, "validation", k);
-  return seeds;
 }
 
 Evaluation evaluate_agent(Agent& agent, TrainingEnvironment& env,
@@ -182,25 +288,62 @@ TrainingResult train(Agent& agent, TrainingEnvironment& env, const TrainerOption
   const bool selecting = options.validation_episodes > 0;
   const fs::path best_dir = options.out_dir / "best";
   const fs::path validation_csv_path = options.out_dir / "validation.csv";
+  const fs::path training_csv_path = options.out_dir / "training.csv";
+  // The training log, one row per quantity and logging interval (every eval_every_episodes
+  // training episodes): the tidy (step, tag, value) layout of scalar logs, for pandas or any plot.
+  std::string training_csv = "env_steps,episodes,name,value\n";
   TrainingResult result;
   std::string csv = csv_header(env.reward_size(), env.metric_names());
   std::string validation_csv = "env_steps,episodes,validation_score,best\n";
   double elapsed_before = 0.0;
+  TrainingInterval interval;
 
-  if (options.resume) {
+  bool resume = options.resume;
+  if (resume) {
     if (!files) throw std::invalid_argument("--resume needs --out");
-    agent.load(checkpoint_dir);
+    // A file system without an atomic exchange leaves DIR/checkpoint.old for a moment
+    // (publish_directory): a crash there still resumes from the previous checkpoint.
+    const fs::path old = checkpoint_dir.string() + ".old";
+    if (!fs::exists(checkpoint_dir) && fs::exists(old / "trainer.json"))
+      fs::rename(old, checkpoint_dir);
+    if (!fs::exists(checkpoint_dir)) {
+      std::cerr << fmt::format(
+          "--resume: {} holds no checkpoint yet (the run stopped before its first one): "
+          "starting over\n",
+          options.out_dir.string());
+      resume = false;
+    }
+  }
+  if (resume) {
+    // The checkpoint is published whole, trainer.json included (save_to), so a folder without
+    // it was not written by this trainer.
     const auto state = read_trainer_json(checkpoint_dir / "trainer.json");
-    if (state.at("env") != env.name())
+    agent.load(checkpoint_dir);
+    const fs::path state_file = checkpoint_dir / "trainer.json";
+    const std::string trained_on = trainer_field<std::string>(state, "env", state_file);
+    if (trained_on != env.name())
       throw std::invalid_argument(fmt::format("--resume: the checkpoint was trained on {}, not {}",
-                                              state.at("env").get<std::string>(), env.name()));
+                                              trained_on, env.name()));
     check_same_config(state, options.run_info, checkpoint_dir);
-    result.env_steps = state.at("env_steps").get<std::uint64_t>();
-    result.episodes = state.at("episodes").get<std::uint64_t>();
+    result.env_steps = trainer_field<std::uint64_t>(state, "env_steps", state_file);
+    result.episodes = trainer_field<std::uint64_t>(state, "episodes", state_file);
     elapsed_before = state.value("elapsed_s", 0.0);
-    if (fs::exists(csv_path)) csv = read_text(csv_path);
+    // The logs as they were at the checkpoint: rows of evaluations after it are written again.
+    if (fs::exists(csv_path)) {
+      csv = rows_up_to(read_text(csv_path), result.env_steps);
+      write_file_atomically(csv_path, csv);
+    }
     const fs::path best_json = best_dir / "trainer.json";
-    if (selecting && fs::exists(best_json)) {
+    if (selecting && state.contains("best_at_env_steps")) {
+      // The best snapshot as of the checkpoint (DIR/best may hold a later one, which the resumed
+      // run reaches again and rewrites, as the uninterrupted run did).
+      result.best_at_env_steps =
+          trainer_field<std::uint64_t>(state, "best_at_env_steps", state_file);
+      result.best_validation_score =
+          state.contains("best_validation_score") && state.at("best_validation_score").is_null()
+              ? std::numeric_limits<double>::quiet_NaN()
+              : trainer_field<double>(state, "best_validation_score", state_file);
+    } else if (selecting && fs::exists(best_json)) {
       const auto best = read_trainer_json(best_json);
       try {
         result.best_validation_score = best.at("validation_score").get<double>();
@@ -209,13 +352,22 @@ TrainingResult train(Agent& agent, TrainingEnvironment& env, const TrainerOption
         throw std::invalid_argument(best_json.string() + " is corrupt: " + e.what());
       }
     }
-    if (selecting && fs::exists(validation_csv_path))
-      validation_csv = read_text(validation_csv_path);
+    if (selecting && fs::exists(validation_csv_path)) {
+      validation_csv = rows_up_to(read_text(validation_csv_path), result.env_steps);
+      write_file_atomically(validation_csv_path, validation_csv);
+    }
+    if (state.contains("training_interval"))
+      interval = TrainingInterval::from_json(state.at("training_interval"), state_file);
+    if (fs::exists(training_csv_path)) {
+      training_csv = rows_up_to(read_text(training_csv_path), result.env_steps);
+      write_file_atomically(training_csv_path, training_csv);
+    }
   } else if (files) {
     fs::create_directories(options.out_dir);
     // A fresh run must not leave another run's best snapshot beside its own checkpoint.
     fs::remove_all(best_dir);
     fs::remove(validation_csv_path);
+    fs::remove(training_csv_path);
   }
 
   const auto started = std::chrono::steady_clock::now();
@@ -223,9 +375,14 @@ TrainingResult train(Agent& agent, TrainingEnvironment& env, const TrainerOption
     return elapsed_before +
            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   };
+  // The agent and its trainer.json are written into DIR.staging and published together: a crash
+  // at any point leaves DIR the previous checkpoint, whole, or the new one.
   auto save_to = [&](const fs::path& dir, const nlohmann::json& extra) {
     if (!files) return;
-    agent.save(dir);
+    const fs::path staging = dir.string() + ".staging";
+    fs::remove_all(staging);
+    agent.save(staging);
+    if (options.on_checkpoint_stage) options.on_checkpoint_stage("agent saved");
     nlohmann::json state = options.run_info;
     state.update(nlohmann::json{{"env", env.name()},
                                 {"scenario", options.scenario_path},
@@ -235,8 +392,18 @@ TrainingResult train(Agent& agent, TrainingEnvironment& env, const TrainerOption
                                 {"episodes", result.episodes},
                                 {"eval_seed_base", options.eval_seed_base},
                                 {"elapsed_s", elapsed()}});
+    state["training_interval"] = interval.to_json();
+    if (selecting)
+      state.update(nlohmann::json{
+          {"best_at_env_steps", result.best_at_env_steps},
+          {"best_validation_score", std::isnan(result.best_validation_score)
+                                        ? nlohmann::json(nullptr)
+                                        : nlohmann::json(result.best_validation_score)}});
     state.update(extra);
-    write_file_atomically(dir / "trainer.json", state.dump(2) + "\n");
+    write_file_atomically(staging / "trainer.json", state.dump(2) + "\n");
+    if (options.on_checkpoint_stage) options.on_checkpoint_stage("trainer.json written");
+    publish_directory(staging, dir);
+    if (options.on_checkpoint_stage) options.on_checkpoint_stage("published");
   };
   auto save = [&] { save_to(checkpoint_dir, nlohmann::json::object()); };
   const std::vector<std::uint64_t> seeds =
@@ -296,7 +463,10 @@ TrainingResult train(Agent& agent, TrainingEnvironment& env, const TrainerOption
     if (!episode.completed) break;
     ++result.episodes;
     if (options.on_episode) options.on_episode(result.episodes, result.env_steps, episode);
+    interval.add(episode, scalarise(episode.reward_sum, agent.weights()));
     if (result.episodes % options.eval_every_episodes == 0) {
+      training_csv += interval.rows(result.env_steps, result.episodes);
+      if (files) write_file_atomically(training_csv_path, training_csv);
       evaluate();
       last_evaluated_episode = result.episodes;
     }

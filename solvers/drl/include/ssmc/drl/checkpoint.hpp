@@ -3,9 +3,9 @@
 // sizes, counters, the agent's configuration and a size + FNV-1a hash of every other file),
 // tensors.pt (network parameters and buffers, optimiser states, loose tensors; LibTorch archive)
 // and one .bin file per binary blob (replay buffer, RNG states). A checkpoint is written to
-// `dir.tmp`, fsynced, and renamed onto `dir`, so an interrupted save leaves the previous checkpoint
-// intact. Loading checks format, algorithm, hashes, parameter names and shapes, and throws
-// std::invalid_argument saying which of them failed.
+// `dir.tmp`, fsynced, and exchanged with `dir` atomically (publish_directory), so an interrupted
+// save leaves the previous checkpoint intact. Loading checks format, algorithm, hashes, parameter
+// names and shapes, and throws std::invalid_argument saying which of them failed.
 #include <filesystem>
 #include <map>
 #include <string>
@@ -65,6 +65,11 @@ class CheckpointReader {
   nlohmann::json manifest_;
   torch::serialize::InputArchive archive_;
 };
+
+// Makes the complete folder `staged` visible as `dir` in one atomic step (renameat2 with
+// RENAME_EXCHANGE, then the previous folder is removed; a plain rename when `dir` is new), syncing
+// both folders: a crash at any moment leaves `dir` either the previous or the new folder, whole.
+void publish_directory(const std::filesystem::path& staged, const std::filesystem::path& dir);
 
 // Reads only the manifest (the CLI uses it to rebuild the agent before loading it).
 nlohmann::json read_checkpoint_manifest(const std::filesystem::path& dir);

@@ -54,7 +54,9 @@ class SacAgent final : public Agent {
   void load(const std::filesystem::path& dir) override;
 
   // One gradient step on a sampled batch; returns {critic, actor, alpha} losses.
-  std::array<double, 3> gradient_step();
+  // Losses (critic, actor, alpha), the entropy coefficient alpha and the mean scalarised
+  // min-Q of the policy's actions, for the training log.
+  std::array<double, 5> gradient_step();
   double alpha() const;
   const MabWeightScheme* mab() const { return mab_ ? &*mab_ : nullptr; }
   std::uint64_t gradient_steps_done() const { return gradient_steps_; }

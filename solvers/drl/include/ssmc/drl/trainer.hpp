@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@
 
 #include "ssmc/drl/agent.hpp"
 #include "ssmc/drl/training_environment.hpp"
+#include "ssmc/evaluation_seeds.hpp"
 
 namespace ssmc::drl {
 
@@ -30,6 +32,9 @@ struct EpisodeSummary {
   std::vector<double> reward_sum;    // per objective
   std::vector<double> metric_means;  // per environment metric (f1, f2 on ssmc)
   bool completed = false;            // false when cut short by should_stop
+  // Training episodes: the agent's updates during it (UpdateStats), their losses summed.
+  std::size_t updates = 0, gradient_steps = 0;
+  std::map<std::string, double> loss_sums;
 };
 
 // Plays one episode. training = true explores and lets the agent observe and update;
@@ -38,12 +43,9 @@ EpisodeSummary run_agent_episode(Agent& agent, TrainingEnvironment& env, std::ui
                                  bool training, std::uint64_t* env_steps = nullptr,
                                  const std::function<bool()>& should_stop = {});
 
-// Fixed evaluation seeds, the same for every run and algorithm: derive_seed(base, "evaluation", k).
-std::vector<std::uint64_t> evaluation_seeds(std::size_t count, std::uint64_t base = 20250101);
-
-// Seeds for choosing the best snapshot: derive_seed(base, "validation", k), a stream apart from
-// the evaluation seeds, so that the episodes which report a snapshot are not those that chose it.
-std::vector<std::uint64_t> validation_seeds(std::size_t count, std::uint64_t base = 20250101);
+// The fixed evaluation and validation seeds (ssmc/evaluation_seeds.hpp).
+using ssmc::evaluation_seeds;
+using ssmc::validation_seeds;
 
 // DIR/checkpoint/trainer.json or DIR/best/trainer.json; throws std::invalid_argument naming the
 // file when it is missing or not valid JSON.
@@ -70,7 +72,7 @@ struct TrainerOptions {
   std::uint64_t seed = 1;
   std::size_t eval_every_episodes = 10;
   std::size_t eval_episodes = 10;
-  std::uint64_t eval_seed_base = 20250101;
+  std::uint64_t eval_seed_base = kEvaluationSeedBase;
   std::uint64_t checkpoint_every_steps = 10000;
   std::filesystem::path out_dir;  // empty: no files at all (tests)
   bool resume = false;
@@ -93,6 +95,9 @@ struct TrainerOptions {
   // Called after every completed training episode with its 1-based index and the step count.
   std::function<void(std::uint64_t episode, std::uint64_t env_steps, const EpisodeSummary&)>
       on_episode;
+  // Called at each stage of writing a checkpoint or best snapshot ("agent saved", "trainer.json
+  // written", "published"): the tests throw from it to crash a save halfway.
+  std::function<void(const char* stage)> on_checkpoint_stage;
 };
 
 struct TrainingResult {
