@@ -24,7 +24,8 @@ set(ssmc_experiments_sources
   src/result_store.cpp
   src/sweep.cpp
   src/sweep_mpi.cpp
-  src/report.cpp)
+  src/report.cpp
+  src/evaluate.cpp)
 if(ssmc_experiments_offline)
   list(APPEND ssmc_experiments_sources src/offline_cell.cpp)
 endif()

@@ -41,9 +41,10 @@ CellResult run_policy_cell(const Cell& cell) {
   env::SsmcEnv env(cell.scenario);
   const std::unique_ptr<Policy> inner = make_policy(cell.name, po);
   detail::TimedPolicy policy(*inner);
-  const EpisodeResult episode = run_episode(env, policy, cell.seed);
-  const ReferenceRates reference = reference_rates(cell.scenario, cell.seed);
-  CellResult result = detail::episode_result(episode, reference, cell);
+  std::vector<EpisodeResult> episodes;
+  for (const std::uint64_t seed : detail::played_seeds(cell))
+    episodes.push_back(run_episode(env, policy, seed));
+  CellResult result = detail::played_result(episodes, cell);
   detail::add_latency(result, policy.seconds());
   return result;
 }
@@ -65,12 +66,18 @@ CellResult run_reference_cell(const Cell& cell) {
 std::vector<CellKind> make_registry() {
   std::vector<CellKind> kinds;
   using T = OptionType;
+  // The kinds that end in played episodes: one on the cell's seed, or several (ssmc evaluate).
+  const OptionSpec evaluation_seeds_option{
+      "evaluation_seeds", T::count,
+      "0: one episode on the cell's seed; n: the row pools n episodes on the seeds "
+      "derive_seed(seed, \"evaluation\", k)"};
   kinds.push_back({"policy",
-                   "scripted policy on the environment, one episode per seed",
+                   "scripted policy on the environment, played on the cell's seed",
                    {{"violation_probability", T::real, "chance level of the C6/C7 bound"},
                     {"grid_points_xy", T::count, "greedy search grid per horizontal axis"},
                     {"grid_points_z", T::count, "greedy search grid in altitude"},
-                    {"power_levels", T::count, "greedy candidate powers"}},
+                    {"power_levels", T::count, "greedy candidate powers"},
+                    evaluation_seeds_option},
                    "",
                    [] { return policy_names(); },
                    run_policy_cell});
@@ -120,10 +127,13 @@ std::vector<CellKind> make_registry() {
       {"soft_update", T::real, "soft update rate of the target networks"},
       {"weight", T::real, "tau_1 of Eq. 19"},
       {"weight_conditioned", T::boolean, "one policy for every weight"},
-      {"agent", T::table, "any other AgentConfig key = value"}};
+      {"agent", T::table, "any other AgentConfig key = value"},
+      {"checkpoint", T::text,
+       "a folder of ssmc train (DIR/best or DIR/checkpoint): the agent is loaded, not trained"},
+      evaluation_seeds_option};
   const std::string drl_description =
-      "deep-RL agent trained on the environment of the grid point, then played on the cell's "
-      "seed";
+      "deep-RL agent trained on the environment of the grid point (or loaded from a checkpoint), "
+      "then played on the cell's seed";
 #if SSMC_EXPERIMENTS_WITH_DRL
   kinds.push_back({"drl", drl_description, drl_options, "", detail::drl_algorithm_names,
                    detail::run_drl_cell, detail::check_drl_cell});

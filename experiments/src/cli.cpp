@@ -1,13 +1,18 @@
 #include "ssmc/experiments/cli.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <cmath>
 
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
+#include "ssmc/atomic_file.hpp"
 #include "ssmc/experiments/cell.hpp"
 #include "ssmc/experiments/cell_kinds.hpp"
+#include "ssmc/experiments/evaluate.hpp"
 #include "ssmc/experiments/report.hpp"
 #include "ssmc/experiments/result_store.hpp"
 #include "ssmc/experiments/study.hpp"
@@ -112,6 +117,52 @@ void run_solve_command(const SolveArguments& a) {
   std::cout << "wrote " << (std::filesystem::path(a.out) / "front.csv").string() << "\n";
 }
 
+struct EvaluateArguments {
+  EvaluateRequest request;
+  std::string out;
+  double report_tau_1 = 0.5;
+  bool trajectories = false;
+};
+
+// `ssmc evaluate`: one cell of the policy or drl kind on the fixed evaluation seeds.
+void run_evaluate_command(const EvaluateArguments& a) {
+  const Evaluated e = evaluate_method(a.request);
+  const std::filesystem::path out(a.out);
+  std::filesystem::create_directories(out);
+  for (const auto& p : e.front.points) {
+    if (e.environment != "ssmc") {
+      std::cout << fmt::format("{} on {}: mean return {:.6g} over {} episodes\n", e.method,
+                               e.environment, p.objectives[0], a.request.episodes);
+      continue;
+    }
+    std::cout << fmt::format(
+        "{}{}: f1_secrecy_bps_hz {:.6g}, f2_energy_j {:.6g}, violation_share {}, {} ({} "
+        "episodes)\n",
+        e.method, std::isnan(p.weight) ? "" : fmt::format(" at tau_1 {:.2f}", p.weight),
+        p.objectives[0], p.objectives[1], *p.extra("violation_share"),
+        p.feasible ? "feasible" : "infeasible", *p.extra("episodes"));
+  }
+  if (e.environment == "ssmc") {
+    // Eq. 19 at one weight for every method, whatever weight an agent settled on (TransSAC's MAB).
+    const double r1 = e.metrics.at("reward_secrecy_sum"), r2 = e.metrics.at("reward_energy_sum");
+    std::cout << fmt::format(
+        "mean return (R1, R2) ({:.6g}, {:.6g}), scalarised at tau_1 {:.2f}: {:.6g}\n", r1, r2,
+        a.report_tau_1, a.report_tau_1 * r1 + (1.0 - a.report_tau_1) * r2);
+  }
+  if (const auto it = e.metrics.find("selected_at_env_steps"); it != e.metrics.end())
+    std::cout << fmt::format("agent of {:.0f} environment steps\n", it->second);
+  pareto::write_front_csv(out / "front.csv", e.front);
+  std::cout << "front written to " << (out / "front.csv").string() << "\n";
+  if (!a.trajectories) return;
+  if (e.environment != "ssmc")
+    throw std::invalid_argument("evaluate: --trajectories needs an agent of the ssmc environment");
+  for (std::size_t k = 0; k < e.trajectories_csv.size(); ++k) {
+    const std::filesystem::path file = out / fmt::format("trajectory_{}.csv", k);
+    write_file_atomically(file, e.trajectories_csv[k]);
+    std::cout << "wrote " << file.string() << "\n";
+  }
+}
+
 std::string offline_solver_names() {
   std::string text;
   for (const auto& name : find_cell_kind("offline").names())
@@ -144,6 +195,34 @@ void add_cli(CLI::App& app) {
     cmd->add_option("--out", solve->out, "output folder for front.csv")->required();
     cmd->callback([solve] { run_solve_command(*solve); });
   }
+  auto eval = std::make_shared<EvaluateArguments>();
+  CLI::App* eval_cmd = app.add_subcommand(
+      "evaluate",
+      "Judge a trained agent (or a scripted policy) on the fixed evaluation seeds and write its "
+      "front (one cell of the method registry)");
+  auto* from_checkpoint = eval_cmd->add_option("--checkpoint", eval->request.checkpoint,
+                                               "DIR/best or DIR/checkpoint of ssmc train");
+  auto* from_policy = eval_cmd->add_option(
+      "--policy", eval->request.policy,
+      "a scripted policy instead: " +
+          fmt::format("{}", fmt::join(find_cell_kind("policy").names(), ", ")));
+  from_checkpoint->excludes(from_policy);
+  eval_cmd->add_option("--scenario", eval->request.scenario,
+                       "scenario TOML of --policy (default scenario when absent)");
+  eval_cmd
+      ->add_option("--episodes", eval->request.episodes,
+                   "episodes on the fixed evaluation seeds, pooled into one row per weight")
+      ->capture_default_str();
+  eval_cmd
+      ->add_option("--report-weight", eval->report_tau_1,
+                   "tau_1 the mean return is also scalarised with (Eq. 19)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  eval_cmd->add_option("--out", eval->out, "output folder (front.csv)")->required();
+  eval_cmd->add_flag("--trajectories", eval->trajectories,
+                     "also write trajectory_K.csv of each evaluation episode (ssmc)");
+  eval_cmd->callback([eval] { run_evaluate_command(*eval); });
+
   auto args = std::make_shared<SweepArguments>();
   CLI::App* sweep = app.add_subcommand(
       "sweep", "Run a study file into a result database; finished cells are skipped on re-runs");

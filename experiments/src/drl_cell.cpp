@@ -138,6 +138,10 @@ DrlCellOptions cell_options(const Cell& cell) {
 
 void check_drl_cell(const Cell& cell) {
   cell_options(cell);
+  played_seeds(cell);
+  std::string checkpoint;
+  read_option(cell, "checkpoint", checkpoint);
+  if (!checkpoint.empty()) checkpoint_state(cell, checkpoint);
   const drl::AgentConfig config = agent_config(cell);
   try {
     config.validate();
@@ -147,17 +151,65 @@ void check_drl_cell(const Cell& cell) {
   }
 }
 
-CellResult run_drl_cell(const Cell& cell) {
-  drl::pin_threads();
-  const DrlCellOptions options = cell_options(cell);
-  const drl::AgentConfig config = agent_config(cell);
+namespace {
+
+// The agent a drl cell plays, trained in the cell or loaded from a checkpoint, and what is known of
+// its training.
+struct PreparedAgent {
+  drl::AgentConfig config;
+  std::unique_ptr<drl::Agent> agent;
+  CellResult partial;  // training curves, evaluations and metrics; the played part comes later
+};
+
+}  // namespace
+
+// A folder written by `ssmc train`: its trainer.json says the algorithm and the configuration,
+// which must be the cell's algorithm and an agent of the ssmc environment.
+nlohmann::json checkpoint_state(const Cell& cell, const std::filesystem::path& folder) {
+  const std::string where = fmt::format("{}: solver '{}': option checkpoint = {}", cell.experiment,
+                                        cell.solver, folder.string());
+  if (!std::filesystem::is_regular_file(folder / "trainer.json"))
+    throw std::invalid_argument(where + ": not a folder of ssmc train (no trainer.json)");
+  nlohmann::json state;
+  try {
+    state = drl::read_trainer_json(folder / "trainer.json");
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(fmt::format("{}: {}", where, e.what()));
+  }
+  const std::string environment = state.value("env", std::string("ssmc"));
+  if (environment != "ssmc")
+    throw std::invalid_argument(
+        fmt::format("{}: trained on '{}'; the drl kind plays agents of the ssmc environment", where,
+                    environment));
+  const nlohmann::json* config = state.contains("config") ? &state.at("config") : nullptr;
+  const std::string algorithm = config && config->is_object() && config->contains("algorithm") &&
+                                        config->at("algorithm").is_string()
+                                    ? config->at("algorithm").get<std::string>()
+                                    : std::string();
+  if (algorithm != cell.name)
+    throw std::invalid_argument(
+        fmt::format("{}: holds a '{}' agent, not '{}'", where, algorithm, cell.name));
+  return state;
+}
+
+namespace {
+
+std::string checkpoint_folder(const Cell& cell) {
+  std::string folder;
+  read_option(cell, "checkpoint", folder);
+  return folder;
+}
+
+PreparedAgent train_agent(const Cell& cell, const DrlCellOptions& options) {
+  PreparedAgent prepared{agent_config(cell), nullptr, {}};
+  const drl::AgentConfig& config = prepared.config;
   auto env = drl::make_ssmc_training_environment(cell.scenario, config);
   if (env->reward_size() != 2)
     throw std::invalid_argument(
         fmt::format("{}: solver '{}': the drl cell kind needs the two "
                     "objectives of the ssmc environment, not {}",
                     cell.experiment, cell.solver, env->reward_size()));
-  const std::unique_ptr<drl::Agent> agent = make_agent_reproducibly(config, *env);
+  prepared.agent = make_agent_reproducibly(config, *env);
   const std::vector<double> reporting = config.resolved_weights(env->reward_size());
 
   Curve training{"training_return", "episode", {}, {}};
@@ -184,22 +236,14 @@ CellResult run_drl_cell(const Cell& cell) {
     training.y.push_back(drl::scalarise(s.reward_sum, reporting));
   };
   const auto started = std::chrono::steady_clock::now();
-  const drl::TrainingResult trained = drl::train(*agent, *env, trainer);
+  const drl::TrainingResult trained = drl::train(*prepared.agent, *env, trainer);
   const double train_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   const bool selected =
       options.validation_episodes > 0 && !std::isnan(trained.best_validation_score);
-  if (selected) agent->load(scratch.path() / "best");
+  if (selected) prepared.agent->load(scratch.path() / "best");
 
-  env::SsmcEnv played(cell.scenario);
-  drl::AgentPolicy policy(*agent, config.keep_in_region);
-  const ReferenceRates reference = reference_rates(cell.scenario, cell.seed);
-  if (config.weight_conditioned) agent->set_weights(reporting);
-  TimedPolicy timed(policy);
-  const EpisodeResult episode = run_episode(played, timed, cell.seed);
-  CellResult result = episode_result(episode, reference, cell);
-  add_latency(result, timed.seconds());
-
+  CellResult& result = prepared.partial;
   Curve evaluation{"evaluation_return", "episode", {}, {}};
   for (const auto& e : trained.evaluations) {
     result.evaluations.push_back({static_cast<std::int64_t>(e.at_episodes),
@@ -208,11 +252,8 @@ CellResult run_drl_cell(const Cell& cell) {
     evaluation.x.push_back(static_cast<double>(e.at_episodes));
     evaluation.y.push_back(drl::scalarise(e.mean_reward_sum, reporting));
   }
-
   result.curves.push_back(std::move(training));
   result.curves.push_back(std::move(evaluation));
-  result.metrics["scalarised_return"] = drl::scalarise(episode.reward_sum, reporting);
-  result.metrics["weight_tau_1"] = reporting.front();
   result.metrics["train_episodes"] = static_cast<double>(trained.episodes);
   result.metrics["train_steps"] = static_cast<double>(trained.env_steps);
   result.metrics["train_s"] = train_s;
@@ -221,20 +262,81 @@ CellResult run_drl_cell(const Cell& cell) {
       static_cast<double>(selected ? trained.best_at_env_steps : trained.env_steps);
   if (selected) result.metrics["validation_score"] = trained.best_validation_score;
   result.metrics["validation_episodes"] = static_cast<double>(options.validation_episodes);
+  return prepared;
+}
+
+PreparedAgent load_agent(const Cell& cell, const std::filesystem::path& folder) {
+  const nlohmann::json state = checkpoint_state(cell, folder);
+  PreparedAgent prepared{{}, nullptr, {}};
+  try {
+    prepared.config = drl::config_from_json(state.at("config"));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(fmt::format("{}: solver '{}': option checkpoint = {}: {}",
+                                            cell.experiment, cell.solver, folder.string(),
+                                            e.what()));
+  }
+  auto env = drl::make_ssmc_training_environment(cell.scenario, prepared.config);
+  prepared.agent = make_agent_reproducibly(prepared.config, *env);
+  prepared.agent->load(folder);
+  const double steps = static_cast<double>(state.value("env_steps", std::uint64_t{0}));
+  prepared.partial.metrics["train_episodes"] =
+      static_cast<double>(state.value("episodes", std::uint64_t{0}));
+  prepared.partial.metrics["train_steps"] = steps;
+  prepared.partial.metrics["selected_at_env_steps"] = steps;
+  if (state.contains("validation_score") && state.at("validation_score").is_number())
+    prepared.partial.metrics["validation_score"] = state.at("validation_score").get<double>();
+  return prepared;
+}
+
+// The agent's deterministic episodes on the cell's played seeds, under its current weights.
+std::vector<EpisodeResult> play_agent(const Cell& cell, drl::AgentPolicy& policy,
+                                      TimedPolicy* timed) {
+  env::SsmcEnv played(cell.scenario);
+  std::vector<EpisodeResult> episodes;
+  for (const std::uint64_t seed : played_seeds(cell))
+    episodes.push_back(timed ? run_episode(played, *timed, seed)
+                             : run_episode(played, policy, seed));
+  return episodes;
+}
+
+}  // namespace
+
+CellResult run_drl_cell(const Cell& cell) {
+  drl::pin_threads();
+  const std::string checkpoint = checkpoint_folder(cell);
+  PreparedAgent prepared =
+      checkpoint.empty() ? train_agent(cell, cell_options(cell)) : load_agent(cell, checkpoint);
+  const drl::AgentConfig& config = prepared.config;
+  drl::Agent& agent = *prepared.agent;
+  const std::vector<double> reporting = config.resolved_weights(2);
+
+  drl::AgentPolicy policy(agent, config.keep_in_region);
+  if (config.weight_conditioned) agent.set_weights(reporting);
+  TimedPolicy timed(policy);
+  const std::vector<EpisodeResult> episodes = play_agent(cell, policy, &timed);
+  CellResult result = played_result(episodes, cell);
+  add_latency(result, timed.seconds());
+  for (auto& curve : prepared.partial.curves) result.curves.push_back(std::move(curve));
+  result.evaluations = std::move(prepared.partial.evaluations);
+  for (const auto& [name, value] : prepared.partial.metrics) result.metrics[name] = value;
+  const std::vector<double> mean_return{result.metrics.at("reward_secrecy_sum"),
+                                        result.metrics.at("reward_energy_sum")};
+  result.metrics["scalarised_return"] = drl::scalarise(mean_return, reporting);
+  result.metrics["weight_tau_1"] = reporting.front();
   result.front->points.front().weight = reporting.front();
 
   if (config.weight_conditioned) {
-    // One policy for every weight: the front of the played realisation.
+    // One policy for every weight: the front of the played realisation(s).
     for (int k = 0; k <= 10; ++k) {
       const double tau_1 = k / 10.0;
       if (std::abs(tau_1 - reporting.front()) < 1e-12) continue;
-      agent->set_weights(drl::two_objective_weights(tau_1));
-      const EpisodeResult e = run_episode(played, policy, cell.seed);
-      pareto::FrontPoint point = episode_result(e, reference, cell).front->points.front();
+      agent.set_weights(drl::two_objective_weights(tau_1));
+      const std::vector<EpisodeResult> e = play_agent(cell, policy, nullptr);
+      pareto::FrontPoint point = played_result(e, cell).front->points.front();
       point.weight = tau_1;
       result.front->points.push_back(std::move(point));
     }
-    agent->set_weights(reporting);
+    agent.set_weights(reporting);
   }
   return result;
 }

@@ -2,7 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
+#include <fmt/format.h>
+
+#include "ssmc/evaluation_seeds.hpp"
+#include "ssmc/experiments/detail/cell_options.hpp"
 #include "ssmc/feasibility.hpp"
 #include "ssmc/pareto/played_point.hpp"
 #include "ssmc/trajectory_io.hpp"
@@ -47,6 +52,55 @@ CellResult episode_result(const EpisodeResult& episode, const ReferenceRates& re
       pareto::played_front_point({&episode, 1}, cell.scenario, cell.solver, cell.seed));
   r.front = std::move(front);
   r.trajectory_csv = trajectory_csv(episode, reference);
+  return r;
+}
+
+std::vector<std::uint64_t> played_seeds(const Cell& cell) {
+  std::size_t count = 0;
+  read_option(cell, "evaluation_seeds", count);
+  if (count == 0) return {cell.seed};
+  return evaluation_seeds(count, cell.seed);
+}
+
+CellResult played_result(std::span<const EpisodeResult> episodes, const Cell& cell) {
+  if (episodes.empty())
+    throw std::invalid_argument(
+        fmt::format("{}: solver '{}': no episodes were played", cell.experiment, cell.solver));
+  const std::vector<std::uint64_t> seeds = played_seeds(cell);
+  CellResult r =
+      episode_result(episodes.front(), reference_rates(cell.scenario, seeds.front()), cell);
+  if (episodes.size() == 1) return r;
+  const double n = static_cast<double>(episodes.size());
+  double reward_secrecy = 0.0, reward_energy = 0.0, c5 = 0.0, c6 = 0.0, c7 = 0.0, out = 0.0;
+  for (std::size_t k = 0; k < episodes.size(); ++k) {
+    const EpisodeResult& e = episodes[k];
+    reward_secrecy += e.reward_sum.at(0) / n;
+    reward_energy += e.reward_sum.at(1) / n;
+    c5 += static_cast<double>(e.c5_violations);
+    c6 += static_cast<double>(e.c6_violations);
+    c7 += static_cast<double>(e.c7_violations);
+    out += static_cast<double>(e.out_of_region_slots);
+    r.episode_trajectories_csv.push_back(
+        trajectory_csv(e, reference_rates(cell.scenario, seeds.at(k))));
+  }
+  pareto::FrontPoint row =
+      pareto::played_front_point(episodes, cell.scenario, cell.solver, cell.seed);
+  const Feasibility verdict = episodes_feasibility(episodes, cell.scenario);
+  r.metrics["f1_secrecy_bps_hz"] = row.objectives[0];
+  r.metrics["f2_energy_j"] = row.objectives[1];
+  r.metrics["reward_secrecy_sum"] = reward_secrecy;
+  r.metrics["reward_energy_sum"] = reward_energy;
+  r.metrics["scalarised_return"] = 0.5 * reward_secrecy + 0.5 * reward_energy;
+  r.metrics["slots"] = static_cast<double>(verdict.counts.slots);
+  r.metrics["c5_violations"] = c5;
+  r.metrics["c6_violations"] = c6;
+  r.metrics["c7_violations"] = c7;
+  r.metrics["out_of_region_slots"] = out;
+  r.metrics["violation_share"] = verdict.violation_share;
+  r.metrics["hard_violation_slots"] = static_cast<double>(verdict.counts.hard_violation_slots);
+  r.metrics["feasible"] = verdict.feasible ? 1.0 : 0.0;
+  r.metrics["episodes"] = n;
+  r.front->points.front() = std::move(row);
   return r;
 }
 

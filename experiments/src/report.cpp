@@ -114,8 +114,8 @@ std::string mean_ci(const Stats& s) {
 
 class ExperimentReport {
  public:
-  ExperimentReport(detail::Connection& db, std::string experiment, fs::path dir)
-      : db_(db), experiment_(std::move(experiment)), dir_(std::move(dir)) {
+  ExperimentReport(ResultStore& store, std::string experiment, fs::path dir)
+      : store_(store), experiment_(std::move(experiment)), dir_(std::move(dir)) {
     load();
   }
 
@@ -123,11 +123,9 @@ class ExperimentReport {
   std::string write() {
     fs::create_directories(dir_);
     std::string md = fmt::format("## {}\n\n", experiment_);
-    {
-      auto st = db_.prepare("SELECT description FROM experiments WHERE experiment = ?1");
-      st.bind(1, experiment_);
-      if (st.step() && !st.text(0).empty()) md += st.text(0) + "\n\n";
-    }
+    if (const std::string description = store_.experiment_description(experiment_);
+        !description.empty())
+      md += description + "\n\n";
     if (runs_.empty()) return md + "No finished runs.\n\n";
     const auto hv = hypervolume(md);
     md += summary_table(hv);
@@ -143,68 +141,35 @@ class ExperimentReport {
 
  private:
   void load() {
-    {
-      auto st = db_.prepare("SELECT parameters_hash, parameters FROM cells WHERE experiment = ?1");
-      st.bind(1, experiment_);
-      while (st.step()) {
-        Group g{st.text(0), nlohmann::json::parse(st.text(1)), {}};
-        g.label = group_label(g.parameters);
-        groups_.push_back(std::move(g));
-      }
-      std::sort(groups_.begin(), groups_.end(),
-                [](const Group& a, const Group& b) { return a.parameters < b.parameters; });
+    for (auto& point : store_.grid_points(experiment_)) {
+      Group g{std::move(point.parameters_hash), std::move(point.parameters), {}};
+      g.label = group_label(g.parameters);
+      groups_.push_back(std::move(g));
     }
-    {
-      auto st = db_.prepare(
-          "SELECT run_key, parameters_hash, solver, kind, seed, scenario_hash FROM runs WHERE "
-          "experiment = ?1 AND status = 'done'");
-      st.bind(1, experiment_);
-      while (st.step()) {
-        Run r;
-        r.key = st.text(0);
-        r.parameters_hash = st.text(1);
-        r.solver = st.text(2);
-        r.kind = st.text(3);
-        r.seed = static_cast<std::uint64_t>(st.integer(4));
-        r.scenario_hash = st.text(5);
-        index_[r.key] = runs_.size();
-        runs_.push_back(std::move(r));
-      }
-      std::sort(runs_.begin(), runs_.end(), [](const Run& a, const Run& b) {
-        return std::tuple(kind_order(a.kind), a.solver, a.seed) <
-               std::tuple(kind_order(b.kind), b.solver, b.seed);
-      });
-      for (std::size_t k = 0; k < runs_.size(); ++k) index_[runs_[k].key] = k;
-    }
-    {
-      auto st = db_.prepare(
-          "SELECT m.run_key, m.name, m.value FROM metrics m JOIN runs r USING (run_key) WHERE "
-          "r.experiment = ?1 AND r.status = 'done'");
-      st.bind(1, experiment_);
-      while (st.step()) runs_[index_.at(st.text(0))].metrics[st.text(1)] = st.real(2);
-    }
-    {
-      auto st = db_.prepare(
-          "SELECT f.run_key, f.f1_secrecy_bps_hz, f.f2_energy_j, f.feasible, f.weight, f.extras "
-          "FROM fronts f JOIN runs r USING (run_key) WHERE r.experiment = ?1 AND r.status = "
-          "'done' ORDER BY f.run_key, f.idx");
-      st.bind(1, experiment_);
-      while (st.step()) {
-        Run& r = runs_[index_.at(st.text(0))];
-        r.has_front = true;
-        pareto::FrontPoint p;
-        p.solver = r.solver;
-        p.scenario = label_of(r.parameters_hash);
-        p.seed = r.seed;
-        p.objectives = {st.real(1), st.real(2)};
-        p.feasible = st.integer(3) != 0;
-        p.weight = st.real(4);
-        const auto extras = nlohmann::json::parse(st.text(5));
-        for (auto it = extras.begin(); it != extras.end(); ++it)
-          p.extras.emplace_back(it.key(), it->get<std::string>());
+    std::sort(groups_.begin(), groups_.end(),
+              [](const Group& a, const Group& b) { return a.parameters < b.parameters; });
+    for (auto& stored : store_.finished_runs(experiment_)) {
+      Run r;
+      r.key = std::move(stored.key);
+      r.parameters_hash = std::move(stored.parameters_hash);
+      r.scenario_hash = std::move(stored.scenario_hash);
+      r.solver = std::move(stored.solver);
+      r.kind = std::move(stored.kind);
+      r.seed = stored.seed;
+      r.metrics = std::move(stored.metrics);
+      r.has_front = !stored.front.empty();
+      const std::string label = label_of(r.parameters_hash);
+      for (auto& p : stored.front) {
+        p.scenario = label;
         r.front.points.push_back(std::move(p));
       }
+      runs_.push_back(std::move(r));
     }
+    std::sort(runs_.begin(), runs_.end(), [](const Run& a, const Run& b) {
+      return std::tuple(kind_order(a.kind), a.solver, a.seed) <
+             std::tuple(kind_order(b.kind), b.solver, b.seed);
+    });
+    for (std::size_t k = 0; k < runs_.size(); ++k) index_[runs_[k].key] = k;
     // Runs whose kind produces fronts but found no point still take part (with an empty front).
     for (auto& r : runs_) r.has_front = r.has_front || r.kind != "reference";
   }
@@ -494,50 +459,30 @@ class ExperimentReport {
 
   void export_series() const {
     std::string curves = "grid_point,solver,seed,curve,x_name,x,y\n";
-    {
-      auto st = db_.prepare(
-          "SELECT c.run_key, c.curve, c.x_name, c.x, c.y FROM curves c JOIN runs r USING "
-          "(run_key) WHERE r.experiment = ?1 AND r.status = 'done' ORDER BY c.run_key, c.curve, "
-          "c.idx");
-      st.bind(1, experiment_);
-      while (st.step()) {
-        const Run& r = runs_[index_.at(st.text(0))];
-        curves += fmt::format("{},{},{},{},{},{},{}\n", csv_field(label_of(r.parameters_hash)),
-                              csv_field(r.solver), r.seed, st.text(1), st.text(2), st.real(3),
-                              st.real(4));
-      }
+    for (const auto& c : store_.curves(experiment_)) {
+      const Run& r = runs_[index_.at(c.run_key)];
+      curves += fmt::format("{},{},{},{},{},{},{}\n", csv_field(label_of(r.parameters_hash)),
+                            csv_field(r.solver), r.seed, c.curve, c.x_name, c.x, c.y);
     }
     write_file(dir_ / "curves.csv", curves);
     std::string evaluations = "grid_point,solver,seed,episode,step,f1_secrecy_bps_hz,f2_energy_j\n";
-    bool any = false;
-    {
-      auto st = db_.prepare(
-          "SELECT e.run_key, e.episode, e.step, e.f1_secrecy_bps_hz, e.f2_energy_j FROM "
-          "evaluations e JOIN runs r USING (run_key) WHERE r.experiment = ?1 AND r.status = "
-          "'done' ORDER BY e.run_key, e.idx");
-      st.bind(1, experiment_);
-      while (st.step()) {
-        any = true;
-        const Run& r = runs_[index_.at(st.text(0))];
-        evaluations += fmt::format("{},{},{},{},{},{},{}\n", csv_field(label_of(r.parameters_hash)),
-                                   csv_field(r.solver), r.seed, st.integer(1), st.integer(2),
-                                   st.real(3), st.real(4));
-      }
+    const auto stored = store_.evaluations(experiment_);
+    for (const auto& e : stored) {
+      const Run& r = runs_[index_.at(e.run_key)];
+      evaluations += fmt::format("{},{},{},{},{},{},{}\n", csv_field(label_of(r.parameters_hash)),
+                                 csv_field(r.solver), r.seed, e.episode, e.step,
+                                 e.f1_secrecy_bps_hz, e.f2_energy_j);
     }
-    if (any) write_file(dir_ / "evaluations.csv", evaluations);
-    auto st = db_.prepare(
-        "SELECT t.run_key, t.csv FROM trajectories t JOIN runs r USING (run_key) WHERE "
-        "r.experiment = ?1 AND r.status = 'done'");
-    st.bind(1, experiment_);
-    while (st.step()) {
-      const Run& r = runs_[index_.at(st.text(0))];
+    if (!stored.empty()) write_file(dir_ / "evaluations.csv", evaluations);
+    for (const auto& t : store_.trajectories(experiment_)) {
+      const Run& r = runs_[index_.at(t.run_key)];
       write_file(dir_ / "trajectories" / file_name(label_of(r.parameters_hash)) /
                      fmt::format("{}_seed{}.csv", file_name(r.solver), r.seed),
-                 st.text(1));
+                 t.csv);
     }
   }
 
-  detail::Connection& db_;
+  ResultStore& store_;
   std::string experiment_;
   fs::path dir_;
   std::vector<Group> groups_;
@@ -568,7 +513,7 @@ void write_report(const fs::path& database, const fs::path& out_dir, const Repor
   }
   index += "\n";
   for (const auto& experiment : experiments) {
-    ExperimentReport report(store.connection(), experiment, out_dir / file_name(experiment));
+    ExperimentReport report(store, experiment, out_dir / file_name(experiment));
     const std::string section = report.write();
     index += section;
     if (options.console) *options.console << section;

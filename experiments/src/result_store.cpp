@@ -501,4 +501,125 @@ std::vector<ExperimentStatus> ResultStore::status() {
   return out;
 }
 
+std::string ResultStore::experiment_description(const std::string& experiment) {
+  auto st = db_.prepare("SELECT description FROM experiments WHERE experiment = ?1");
+  st.bind(1, experiment);
+  return st.step() ? st.text(0) : std::string();
+}
+
+std::vector<StoredGridPoint> ResultStore::grid_points(const std::string& experiment) {
+  auto st = db_.prepare("SELECT parameters_hash, parameters FROM cells WHERE experiment = ?1");
+  st.bind(1, experiment);
+  std::vector<StoredGridPoint> out;
+  while (st.step()) out.push_back({st.text(0), nlohmann::json::parse(st.text(1))});
+  return out;
+}
+
+std::vector<StoredRun> ResultStore::finished_runs(const std::string& experiment) {
+  std::vector<StoredRun> runs;
+  std::map<std::string, std::size_t> index;
+  {
+    auto st = db_.prepare(
+        "SELECT run_key, parameters_hash, solver, kind, seed, scenario_hash FROM runs WHERE "
+        "experiment = ?1 AND status = 'done'");
+    st.bind(1, experiment);
+    while (st.step()) {
+      StoredRun r;
+      r.key = st.text(0);
+      r.parameters_hash = st.text(1);
+      r.solver = st.text(2);
+      r.kind = st.text(3);
+      r.seed = static_cast<std::uint64_t>(st.integer(4));
+      r.scenario_hash = st.text(5);
+      index[r.key] = runs.size();
+      runs.push_back(std::move(r));
+    }
+  }
+  {
+    auto st = db_.prepare(
+        "SELECT m.run_key, m.name, m.value FROM metrics m JOIN runs r USING (run_key) WHERE "
+        "r.experiment = ?1 AND r.status = 'done'");
+    st.bind(1, experiment);
+    while (st.step()) runs[index.at(st.text(0))].metrics[st.text(1)] = st.real(2);
+  }
+  auto st = db_.prepare(
+      "SELECT f.run_key, f.f1_secrecy_bps_hz, f.f2_energy_j, f.feasible, f.weight, f.extras "
+      "FROM fronts f JOIN runs r USING (run_key) WHERE r.experiment = ?1 AND r.status = "
+      "'done' ORDER BY f.run_key, f.idx");
+  st.bind(1, experiment);
+  while (st.step()) {
+    StoredRun& r = runs[index.at(st.text(0))];
+    pareto::FrontPoint p;
+    p.solver = r.solver;
+    p.seed = r.seed;
+    p.objectives = {st.real(1), st.real(2)};
+    p.feasible = st.integer(3) != 0;
+    p.weight = st.real(4);
+    const auto extras = nlohmann::json::parse(st.text(5));
+    for (auto it = extras.begin(); it != extras.end(); ++it)
+      p.extras.emplace_back(it.key(), it->get<std::string>());
+    r.front.push_back(std::move(p));
+  }
+  return runs;
+}
+
+std::vector<StoredCurve> ResultStore::curves(const std::string& experiment) {
+  auto st = db_.prepare(
+      "SELECT c.run_key, c.curve, c.x_name, c.x, c.y FROM curves c JOIN runs r USING "
+      "(run_key) WHERE r.experiment = ?1 AND r.status = 'done' ORDER BY c.run_key, c.curve, "
+      "c.idx");
+  st.bind(1, experiment);
+  std::vector<StoredCurve> out;
+  while (st.step()) out.push_back({st.text(0), st.text(1), st.text(2), st.real(3), st.real(4)});
+  return out;
+}
+
+std::vector<StoredEvaluation> ResultStore::evaluations(const std::string& experiment) {
+  auto st = db_.prepare(
+      "SELECT e.run_key, e.episode, e.step, e.f1_secrecy_bps_hz, e.f2_energy_j FROM "
+      "evaluations e JOIN runs r USING (run_key) WHERE r.experiment = ?1 AND r.status = "
+      "'done' ORDER BY e.run_key, e.idx");
+  st.bind(1, experiment);
+  std::vector<StoredEvaluation> out;
+  while (st.step())
+    out.push_back({st.text(0), st.integer(1), st.integer(2), st.real(3), st.real(4)});
+  return out;
+}
+
+std::vector<StoredTrajectory> ResultStore::trajectories(const std::string& experiment) {
+  auto st = db_.prepare(
+      "SELECT t.run_key, t.csv FROM trajectories t JOIN runs r USING (run_key) WHERE "
+      "r.experiment = ?1 AND r.status = 'done'");
+  st.bind(1, experiment);
+  std::vector<StoredTrajectory> out;
+  while (st.step()) out.push_back({st.text(0), st.text(1)});
+  return out;
+}
+
+std::vector<StoredMetricRow> ResultStore::metric_rows() {
+  auto st = db_.prepare(
+      "SELECT r.experiment, r.run_key, r.solver, r.kind, r.name, r.seed, r.status, r.wall_s, "
+      "r.options, c.parameters, m.name, m.value FROM runs r LEFT JOIN cells c ON c.experiment = "
+      "r.experiment AND c.parameters_hash = r.parameters_hash LEFT JOIN metrics m ON m.run_key = "
+      "r.run_key ORDER BY r.experiment, r.solver, r.seed, r.run_key, m.name");
+  std::vector<StoredMetricRow> out;
+  while (st.step()) {
+    StoredMetricRow row;
+    row.experiment = st.text(0);
+    row.run_key = st.text(1);
+    row.solver = st.text(2);
+    row.kind = st.text(3);
+    row.name = st.text(4);
+    row.seed = st.integer(5);
+    row.status = st.text(6);
+    row.wall_s = st.real(7);
+    row.options_json = st.text(8);
+    if (!st.is_null(9)) row.parameters_json = st.text(9);
+    if (!st.is_null(10)) row.metric = st.text(10);
+    row.value = st.real(11);
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
 }  // namespace ssmc::experiments

@@ -3,11 +3,15 @@
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
+#include <boost/asio/post.hpp>
+#include <boost/asio/thread_pool.hpp>
+
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdlib>
 #include <deque>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <ostream>
@@ -54,31 +58,46 @@ SweepSummary sweep_cells(const Study& study, const std::vector<Cell>& cells, Res
   std::mutex mutex;
   std::condition_variable ready;
   std::deque<Finished> finished;
-  std::atomic<std::size_t> next{0};
   // Set when a commit fails: a result that cannot be stored is not worth computing, so no worker
   // starts another cell (the cell a worker is running cannot be interrupted from here).
   std::atomic<bool> stop{false};
   std::atomic<std::size_t> started{0};
 
-  auto worker = [&](std::size_t id) {
-    // Each worker reads the database on its own connection, to skip cells that another sweep on
-    // the same file finished after this one started.
-    // A failure to read only costs the skip: the commit checks again under the write lock.
-    std::optional<ResultStore> reader;
-    try {
-      reader.emplace(ResultStore::open_existing(database, IntegrityCheck::skip));
-    } catch (const std::exception&) {
-    }
-    auto done_meanwhile = [&](const Cell& cell) {
+  // Worker threads: Boost.Asio's pool, one task per pending cell. Each worker reads the database
+  // on its own connection, to skip cells that another sweep on the same file finished after this
+  // one started; a failure to read only costs the skip (the commit checks again under the write
+  // lock).
+  std::mutex workers_mutex;
+  std::map<std::thread::id, std::size_t> worker_index;
+  std::map<std::size_t, std::optional<ResultStore>> readers;  // nodes stay put: one per worker
+  auto this_worker = [&]() -> std::size_t {
+    std::lock_guard lock(workers_mutex);
+    const auto [it, added] = worker_index.try_emplace(std::this_thread::get_id(), 0);
+    if (added) {
+      it->second = worker_index.size() - 1;
       try {
-        return reader && reader->is_done(cell.key);
+        readers[it->second].emplace(ResultStore::open_existing(database, IntegrityCheck::skip));
       } catch (const std::exception&) {
-        return false;
       }
-    };
-    for (std::size_t k = next++; k < pending.size() && !stop; k = next++) {
+    }
+    return it->second;
+  };
+  boost::asio::thread_pool pool(jobs);  // last, so that it is joined first on the way out
+  for (std::size_t k = 0; k < pending.size(); ++k)
+    boost::asio::post(pool, [&, k] {
+      if (stop) return;
       ++started;
-      Finished f{pending[k], {}, done_meanwhile(*pending[k])};
+      const std::size_t id = this_worker();
+      std::optional<ResultStore>& reader = [&]() -> std::optional<ResultStore>& {
+        std::lock_guard lock(workers_mutex);
+        return readers[id];
+      }();
+      bool done_meanwhile = false;
+      try {
+        done_meanwhile = reader && reader->is_done(pending[k]->key);
+      } catch (const std::exception&) {
+      }
+      Finished f{pending[k], {}, done_meanwhile};
       if (!f.done_elsewhere)
         f.execution = detail::execute(*pending[k], fmt::format("thread {}", id));
       {
@@ -86,10 +105,7 @@ SweepSummary sweep_cells(const Study& study, const std::vector<Cell>& cells, Res
         finished.push_back(std::move(f));
       }
       ready.notify_one();
-    }
-  };
-  std::vector<std::jthread> threads;
-  for (std::size_t id = 0; id < jobs && !pending.empty(); ++id) threads.emplace_back(worker, id);
+    });
 
   std::size_t committed = 0;
   try {
@@ -114,8 +130,11 @@ SweepSummary sweep_cells(const Study& study, const std::vector<Cell>& cells, Res
                                   : f.execution.record.done
                                       ? fmt::format("done in {:.2f} s", f.execution.record.wall_s)
                                       : "FAILED: " + f.execution.record.error;
-        *options.log << fmt::format("[{}/{}] {} {}\n", summary.already_done + committed + 1,
-                                    cells.size(), detail::describe(*f.cell), state);
+        *options.log << fmt::format(
+            "[{}/{}] {} {} ({})\n", summary.already_done + committed + 1, cells.size(),
+            detail::describe(*f.cell), state,
+            detail::progress_note(std::chrono::duration<double>(Clock::now() - start).count(),
+                                  committed + 1, pending.size() - committed - 1));
         options.log->flush();
       }
     }
@@ -125,14 +144,14 @@ SweepSummary sweep_cells(const Study& study, const std::vector<Cell>& cells, Res
       *options.log << fmt::format("sweep stopping: {}; no new cell starts\n", e.what());
       options.log->flush();
     }
-    threads.clear();  // joins: each worker ends the cell it is running, then sees `stop`
+    pool.join();  // each worker ends the cell it is running; the tasks left see `stop`
     if (options.log)
       *options.log << fmt::format(
           "sweep stopped: {} committed, {} finished cell(s) not stored, {} cell(s) not started\n",
           committed, started - committed, pending.size() - started);
     throw;
   }
-  threads.clear();
+  pool.join();
   summary.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   return summary;
 }

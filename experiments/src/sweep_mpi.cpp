@@ -1,13 +1,21 @@
 // The MPI runner (Open MPI's C API). Rank 0 owns the database; the other ranks expand the same
 // study text into the same cell list, so a cell travels as its index and a result as JSON.
+// Rank 0 also runs cells, on a thread of its own that makes no MPI call, so N ranks are N workers.
+// Its coordinator polls with MPI_Iprobe and sleeps between polls (a blocking MPI_Probe spins a
+// core in Open MPI, which took the core the local worker needs).
 #include <fmt/format.h>
 
 #include <chrono>
+#include <condition_variable>
 #include <exception>
 #include <fstream>
+#include <functional>
+#include <mutex>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "ssmc/experiments/cell.hpp"
 #include "ssmc/experiments/detail/cell_execution.hpp"
@@ -87,6 +95,70 @@ std::string receive_text(int& from, int tag) {
   return text;
 }
 
+// Rank 0's own worker: runs one cell at a time on its thread; the coordinator hands it a cell and
+// collects the execution. No MPI call happens on this thread.
+class LocalWorker {
+ public:
+  LocalWorker(const std::vector<Cell>& cells, std::string name)
+      : cells_(cells), name_(std::move(name)), thread_([this] { loop(); }) {}
+  ~LocalWorker() {
+    {
+      std::lock_guard lock(mutex_);
+      quit_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  LocalWorker(const LocalWorker&) = delete;
+  LocalWorker& operator=(const LocalWorker&) = delete;
+
+  bool busy() const { return assigned_.has_value(); }
+  void start(std::size_t index) {
+    {
+      std::lock_guard lock(mutex_);
+      assigned_ = index;
+      todo_ = index;
+    }
+    wake_.notify_all();
+  }
+  // The finished cell's index and execution, if it has finished; waits at most `timeout`.
+  std::optional<std::pair<std::size_t, detail::Execution>> finished(
+      std::chrono::milliseconds timeout) {
+    std::unique_lock lock(mutex_);
+    if (!assigned_) return std::nullopt;
+    if (!wake_.wait_for(lock, timeout, [&] { return done_.has_value(); })) return std::nullopt;
+    auto out = std::make_pair(*assigned_, std::move(*done_));
+    done_.reset();
+    assigned_.reset();
+    return out;
+  }
+
+ private:
+  void loop() {
+    std::unique_lock lock(mutex_);
+    while (true) {
+      wake_.wait(lock, [&] { return quit_ || todo_.has_value(); });
+      if (quit_) return;
+      const std::size_t index = *todo_;
+      todo_.reset();
+      lock.unlock();
+      detail::Execution e = detail::execute(cells_.at(index), name_);
+      lock.lock();
+      done_ = std::move(e);
+      wake_.notify_all();
+    }
+  }
+
+  const std::vector<Cell>& cells_;
+  const std::string name_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::optional<std::size_t> assigned_, todo_;  // assigned_ is the coordinator's view
+  std::optional<detail::Execution> done_;
+  bool quit_ = false;
+  std::thread thread_;
+};
+
 std::string read_text(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in)
@@ -127,9 +199,6 @@ SweepSummary run_sweep_mpi(const std::filesystem::path& study_file, bool quick,
   SweepSummary summary;
   summary.cells = cells.size();
 
-  if (mpi.size() < 2)
-    throw std::invalid_argument("an MPI sweep needs at least 2 ranks (rank 0 owns the database)");
-
   if (!is_root) {
     send_text("", 0, tag_result);
     const std::string worker = fmt::format("rank {}", mpi.rank());
@@ -169,16 +238,35 @@ SweepSummary run_sweep_mpi(const std::filesystem::path& study_file, bool quick,
   }
   if (options.log)
     *options.log << fmt::format(
-        "{}: {} cells, {} done before, {} to run on {} MPI worker rank(s)\n", study.experiment(),
-        cells.size(), summary.already_done, pending.size(), mpi.size() - 1);
+        "{}: {} cells, {} done before, {} to run on {} MPI rank(s), rank 0 included\n",
+        study.experiment(), cells.size(), summary.already_done, pending.size(), mpi.size());
 
   std::size_t next = 0, committed = 0;
-  int active = mpi.size() - 1;
-  // A failed commit (disk full, read-only, ...) stops the sweep: every rank gets the stop message
-  // with its next request instead of another cell, and the results still arriving are dropped.
+  int active = mpi.size() - 1;  // remote workers still to be told to stop
   std::exception_ptr failure;
   std::size_t not_stored = 0;
-  auto store_result = [&](const std::string& text_in) {
+  auto store_result = [&](const Cell& cell, const RunRecord& record, const CellResult* result) {
+    const bool stored = store.commit(cell, result, record);
+    if (!stored)
+      ++summary.done_elsewhere;
+    else
+      (record.done ? summary.done : summary.failed)++;
+    ++committed;
+    if (options.log) {
+      *options.log << fmt::format(
+          "[{}/{}] {} {} ({}; {})\n", summary.already_done + committed, cells.size(),
+          detail::describe(cell),
+          !stored       ? "done by another sweep"
+          : record.done ? fmt::format("done in {:.2f} s", record.wall_s)
+                        : "FAILED: " + record.error,
+          record.worker,
+          detail::progress_note(
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+              committed, pending.size() - committed));
+      options.log->flush();
+    }
+  };
+  auto store_message = [&](const std::string& text_in) {
     const auto message = nlohmann::json::parse(text_in);
     const Cell& cell = cells.at(message.at("index").get<std::size_t>());
     RunRecord record{message.at("done").get<bool>(),
@@ -190,51 +278,77 @@ SweepSummary run_sweep_mpi(const std::filesystem::path& study_file, bool quick,
                      message.at("worker").get<std::string>()};
     std::optional<CellResult> result;
     if (!message.at("result").is_null()) result = cell_result_from_json(message.at("result"));
-    const bool stored = store.commit(cell, result ? &*result : nullptr, record);
-    if (!stored)
-      ++summary.done_elsewhere;
-    else
-      (record.done ? summary.done : summary.failed)++;
-    ++committed;
-    if (options.log) {
-      *options.log << fmt::format("[{}/{}] {} {} ({})\n", summary.already_done + committed,
-                                  cells.size(), detail::describe(cell),
-                                  !stored       ? "done by another sweep"
-                                  : record.done ? fmt::format("done in {:.2f} s", record.wall_s)
-                                                : "FAILED: " + record.error,
-                                  record.worker);
-      options.log->flush();
-    }
+    store_result(cell, record, result ? &*result : nullptr);
   };
-  while (active > 0) {
-    int from = 0;
-    const std::string text_in = receive_text(from, tag_result);
-    long long index = -1;
+  // Every result goes through here: stored unless a commit failed before, then the next cell (or
+  // -1: stop). A failed commit (disk full, read-only, ...) stops the sweep: every worker gets the
+  // stop with its next request instead of another cell, and the results still arriving are dropped.
+  auto handle = [&](const std::function<void()>& store_it, bool has_result) -> long long {
     if (failure) {
-      if (!text_in.empty()) ++not_stored;
-    } else {
-      try {
-        if (!text_in.empty()) store_result(text_in);
-        // Skip cells another sweep finished meanwhile; the root owns the store, so it asks.
-        while (next < pending.size() && store.is_done(cells[pending[next]].key)) {
-          ++next;
-          ++summary.done_elsewhere;
-        }
-        if (next < pending.size()) index = static_cast<long long>(pending[next++]);
-      } catch (const std::exception& e) {
-        failure = std::current_exception();
-        if (!text_in.empty()) ++not_stored;
-        if (options.log) {
-          *options.log << fmt::format(
-              "sweep stopping: {}; no rank gets another cell, waiting for those running\n",
-              e.what());
-          options.log->flush();
-        }
+      if (has_result) ++not_stored;
+      return -1;
+    }
+    try {
+      if (has_result) store_it();
+      // Skip cells another sweep finished meanwhile; the root owns the store, so it asks.
+      while (next < pending.size() && store.is_done(cells[pending[next]].key)) {
+        ++next;
+        ++summary.done_elsewhere;
+      }
+      if (next < pending.size()) return static_cast<long long>(pending[next++]);
+    } catch (const std::exception& e) {
+      failure = std::current_exception();
+      if (has_result) ++not_stored;
+      if (options.log) {
+        *options.log << fmt::format(
+            "sweep stopping: {}; no worker gets another cell, waiting for those running\n",
+            e.what());
+        options.log->flush();
       }
     }
-    check(MPI_Send(&index, 1, MPI_LONG_LONG, from, tag_work, MPI_COMM_WORLD), "send");
-    if (index < 0) --active;
+    return -1;
+  };
+
+  std::optional<LocalWorker> local;
+  local.emplace(cells, "rank 0");
+  auto on_local = [&](std::pair<std::size_t, detail::Execution>& f) {
+    auto& [index, e] = f;
+    const long long again = handle(
+        [&] { store_result(cells.at(index), e.record, e.result ? &*e.result : nullptr); }, true);
+    if (again >= 0) local->start(static_cast<std::size_t>(again));
+  };
+  if (const long long first = handle({}, false); first >= 0)
+    local->start(static_cast<std::size_t>(first));
+  // Between polls the coordinator sleeps in the local worker's wait: 2 ms is far below a cell's
+  // time and costs no measurable CPU.
+  constexpr std::chrono::milliseconds kPoll{2};
+  while (active > 0 || local->busy()) {
+    bool progress = false;
+    if (auto f = local->finished(std::chrono::milliseconds{0})) {
+      on_local(*f);
+      progress = true;
+    }
+    if (active > 0) {
+      int flag = 0;
+      MPI_Status status;
+      check(MPI_Iprobe(MPI_ANY_SOURCE, tag_result, MPI_COMM_WORLD, &flag, &status), "probe");
+      if (flag) {
+        int from = 0;
+        const std::string text_in = receive_text(from, tag_result);
+        const long long index = handle([&] { store_message(text_in); }, !text_in.empty());
+        check(MPI_Send(&index, 1, MPI_LONG_LONG, from, tag_work, MPI_COMM_WORLD), "send");
+        if (index < 0) --active;
+        progress = true;
+      }
+    }
+    if (progress) continue;
+    if (!local->busy()) {
+      std::this_thread::sleep_for(kPoll);
+    } else if (auto f = local->finished(kPoll)) {
+      on_local(*f);
+    }
   }
+  local.reset();
   if (failure) {
     if (options.log)
       *options.log << fmt::format(

@@ -125,11 +125,50 @@ if "$ssmc" train --help > /dev/null 2>&1; then
   check "train: the best validated snapshot is kept" grep -q '"validation_score"' "$work/train/best/trainer.json"
   "$ssmc" evaluate --checkpoint "$work/train/best" --episodes 1 --out "$work/best-eval" > /dev/null
   check "evaluate reads the best snapshot" grep -q sac "$work/best-eval/front.csv"
-  "$ssmc" evaluate --policy greedy --episodes 1 --out "$work/greedy-eval" > /dev/null
-  check "evaluate --policy writes a front" grep -q greedy "$work/greedy-eval/front.csv"
-  expect_error "evaluate without a source" "--checkpoint DIR or --policy NAME" -- "$ssmc" evaluate --out "$work/e"
-  expect_error "evaluate unknown policy" 'policy "teleport": unknown' -- "$ssmc" evaluate --policy teleport --out "$work/e"
+  # An agent of the ssmc environment: `ssmc evaluate --checkpoint` is a drl cell with option
+  # checkpoint, so a sweep of that cell stores the same row.
+  "$ssmc" train --algo sac --steps 120 --seed 3 --checkpoint-every 100 --validation-episodes 0 \
+    --set warmup_steps=40 --out "$work/ssmc-train" --no-progress > /dev/null 2>&1
+  check "train ssmc exit 0" test $? -eq 0
+  "$ssmc" evaluate --checkpoint "$work/ssmc-train/checkpoint" --episodes 2 --trajectories --out "$work/ssmc-eval" > /dev/null
+  check "evaluate ssmc checkpoint exit 0" test $? -eq 0
+  check "evaluate --trajectories writes one file per episode" test -s "$work/ssmc-eval/trajectory_1.csv"
+  cat > "$work/agentrow.toml" <<STUDY
+name = "agentrow"
+seeds = [20250101]
+[[solver]]
+kind = "drl"
+name = "sac"
+[solver.options]
+checkpoint = "$work/ssmc-train/checkpoint"
+evaluation_seeds = 2
+STUDY
+  "$ssmc" sweep "$work/agentrow.toml" --db "$work/agentrow.db" --silent --jobs 1 > /dev/null 2>&1
+  check "rows: sweep of a checkpoint cell exit 0" test $? -eq 0
+  "$ssmc" report --db "$work/agentrow.db" --out "$work/agentrow-report" > /dev/null
+  agent_rows_equal() {
+    /usr/bin/python3 - "$1" "$2" <<'PY'
+import csv, sys
+def rows(path):
+    with open(path) as f:
+        return [{k: v for k, v in r.items() if k not in ("seconds", "mode")}
+                for r in csv.DictReader(l for l in f if not l.startswith("#"))]
+a, b = rows(sys.argv[1]), rows(sys.argv[2])
+sys.exit(0 if a and a == b and a[0]["episodes"] == "2" else 1)
+PY
+  }
+  check "rows: evaluate --checkpoint and a sweep cell give the same front row" \
+    agent_rows_equal "$work/ssmc-eval/front.csv" "$work/agentrow-report/agentrow/fronts/default/sac_seed20250101.csv"
+  sed 's/name = "sac"/name = "td3"/' "$work/agentrow.toml" > "$work/agentrow-td3.toml"
+  expect_error "evaluate: checkpoint of another algorithm" "holds a 'sac' agent, not 'td3'" -- \
+    "$ssmc" sweep "$work/agentrow-td3.toml" --db "$work/agentrow-td3.db" --silent
 fi
+"$ssmc" evaluate --policy greedy --episodes 1 --out "$work/greedy-eval" > /dev/null
+check "evaluate --policy writes a front" grep -q greedy "$work/greedy-eval/front.csv"
+expect_error "evaluate without a source" "--checkpoint DIR or --policy NAME" -- "$ssmc" evaluate --out "$work/e"
+expect_error "evaluate unknown policy" "'teleport' is not a name of kind 'policy'; known names are" -- "$ssmc" evaluate --policy teleport --out "$work/e"
+expect_error "evaluate zero episodes" "episodes 0: must be >= 1" -- "$ssmc" evaluate --policy hover --episodes 0 --out "$work/e"
+expect_error "evaluate a folder that is no checkpoint" "not a folder of ssmc train" -- "$ssmc" evaluate --checkpoint "$work" --out "$work/e"
 
 # One front pipeline: an offline solution gives the same front rows through `ssmc solve` and
 # through a sweep cell exported by `ssmc report` (everything but the wall-time column).
@@ -163,9 +202,10 @@ PY
 check "rows: solve and sweep give the same front rows" \
   same_rows "$work/rows-solve/front.csv" "$work/rows-report/rows/fronts/default/mopso_seed4.csv"
 if [ -s "$work/greedy-eval/front.csv" ]; then
-  # ssmc evaluate --policy on one episode and a sweep cell on that episode's seed: the same row.
+  # ssmc evaluate --policy is a policy cell with option evaluation_seeds: a sweep of that cell
+  # stores the same row.
   seed=$(/usr/bin/python3 -c "import csv,sys; print(next(csv.DictReader(l for l in open(sys.argv[1]) if not l.startswith('#')))['seed'])" "$work/greedy-eval/front.csv")
-  printf 'name = "evalrow"\nseeds = [%s]\n[[solver]]\nkind = "policy"\nname = "greedy"\n' "$seed" > "$work/evalrow.toml"
+  printf 'name = "evalrow"\nseeds = [%s]\n[[solver]]\nkind = "policy"\nname = "greedy"\n[solver.options]\nevaluation_seeds = 1\n' "$seed" > "$work/evalrow.toml"
   "$ssmc" sweep "$work/evalrow.toml" --db "$work/evalrow.db" --silent --jobs 1 > /dev/null 2>&1
   "$ssmc" report --db "$work/evalrow.db" --out "$work/evalrow-report" > /dev/null
   same_columns() {  # the columns every played row has

@@ -77,6 +77,8 @@ TEST_CASE("a sweep killed mid-run resumes: finished cells are kept, the end equa
   INFO(log);
   CHECK_THAT(log, Catch::Contains(std::to_string(kept) + " done before"));
   CHECK_THAT(log, Catch::Contains(std::to_string(80 - kept) + " run now"));
+  CHECK_THAT(log, Catch::Contains("(elapsed "));  // each finished cell: elapsed time and ETA
+  CHECK_THAT(log, Catch::Contains(", ETA "));
   CHECK(done_runs(db) == 80);
   CHECK(canonical_dump(db) == clean_dump(dir, text));
 }
@@ -101,7 +103,7 @@ TEST_CASE("two sweeps on one database at once do not corrupt it", "[sweep]") {
   CHECK(canonical_dump(db) == clean_dump(dir, text));
 }
 
-TEST_CASE("mpirun -np 2: rank 0 owns the database, rank 1 runs the cells", "[sweep][mpi]") {
+TEST_CASE("mpirun -np 2: rank 0 owns the database, both ranks run cells", "[sweep][mpi]") {
   TempDir dir("mpi");
   const std::string text = small_study("mpi", 2, false);
   write_text(dir / "study.toml", text);
@@ -115,8 +117,9 @@ TEST_CASE("mpirun -np 2: rank 0 owns the database, rank 1 runs the cells", "[swe
   const std::string log = read_bytes(dir / "mpi.log");
   INFO(log);
   REQUIRE(rc == 0);
-  CHECK_THAT(log, Catch::Contains("on 1 MPI worker rank(s)"));
-  CHECK_THAT(log, Catch::Contains("(rank 1)"));
+  CHECK_THAT(log, Catch::Contains("on 2 MPI rank(s), rank 0 included"));
+  CHECK_THAT(log, Catch::Contains("(rank 1; elapsed"));
+  CHECK_THAT(log, Catch::Contains("(rank 0; elapsed"));
   CHECK(canonical_dump(db) == clean_dump(dir, text));
   // Resuming under MPI skips everything.
   REQUIRE(run(command, dir / "again.log") == 0);

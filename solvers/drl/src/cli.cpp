@@ -9,22 +9,15 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 
-#include "ssmc/atomic_file.hpp"
 #include "ssmc/drl/agent_config.hpp"
-#include "ssmc/drl/agent_policy.hpp"
 #include "ssmc/drl/checkpoint.hpp"
 #include "ssmc/drl/factory.hpp"
 #include "ssmc/drl/scalarisation.hpp"
 #include "ssmc/drl/threads.hpp"
 #include "ssmc/drl/trainer.hpp"
-#include "ssmc/pareto/front.hpp"
-#include "ssmc/pareto/played_point.hpp"
-#include "ssmc/reference_rates.hpp"
 #include "ssmc/scenario.hpp"
-#include "ssmc/trajectory_io.hpp"
 
 namespace ssmc::drl {
 
@@ -129,131 +122,6 @@ Loaded load_trained(const fs::path& checkpoint) {
   return l;
 }
 
-// Plays `policy` on each seed through ssmc::run_episode. With `trajectories`, writes
-// trajectory_<k>.csv (the layout of `ssmc simulate`) there and prints the episode's constraint
-// counts.
-std::vector<EpisodeResult> play_on_seeds(const Scenario& scenario, Policy& policy,
-                                         const std::vector<std::uint64_t>& seeds,
-                                         const fs::path* trajectories) {
-  env::SsmcEnv env(scenario);
-  std::vector<EpisodeResult> episodes;
-  for (std::size_t k = 0; k < seeds.size(); ++k) {
-    const EpisodeResult& e = episodes.emplace_back(run_episode(env, policy, seeds[k]));
-    if (!trajectories) continue;
-    const fs::path file = *trajectories / fmt::format("trajectory_{}.csv", k);
-    write_file_atomically(file, trajectory_csv(e, reference_rates(scenario, seeds[k])));
-    std::cout << fmt::format(
-        "{}: f1 {:.4g} bit/s/Hz, f2 {:.4g} J, C6 {} / C7 {} / out of region {} of {} slots\n",
-        file.string(), e.f1_secrecy_bps_hz, e.f2_energy_j, e.c6_violations, e.c7_violations,
-        e.out_of_region_slots, e.slots.size());
-  }
-  return episodes;
-}
-
-struct EvaluateArguments {
-  std::string checkpoint, policy, scenario, out;
-  std::size_t episodes = 10;
-  double report_tau_1 = 0.5;
-  bool trajectories = false;
-};
-
-// A scripted policy of ssmc::make_policy on the trainer's evaluation seeds, reported as agents
-// are: the baseline rows of a learning comparison.
-void run_evaluate_policy(const EvaluateArguments& a) {
-  const Scenario scenario = load_scenario_or_default(a.scenario);
-  const std::vector<double> reporting = two_objective_weights(a.report_tau_1);
-  const auto seeds = evaluation_seeds(a.episodes);
-  const std::unique_ptr<Policy> policy = make_policy(a.policy);
-  const fs::path out(a.out);
-  fs::create_directories(out);
-  const std::vector<EpisodeResult> episodes =
-      play_on_seeds(scenario, *policy, seeds, a.trajectories ? &out : nullptr);
-  std::vector<double> reward_sum(2, 0.0);
-  for (const EpisodeResult& e : episodes)
-    for (std::size_t m = 0; m < 2; ++m) reward_sum[m] += e.reward_sum[m] / double(seeds.size());
-  pareto::Front front = pareto::make_ssmc_front();
-  pareto::FrontPoint p =
-      pareto::played_front_point(episodes, scenario, a.policy, seeds.front(), a.report_tau_1);
-  p.extras.push_back(
-      {"mean_scalarised_return", fmt::format("{:.17g}", scalarise(reward_sum, reporting))});
-  front.points.push_back(p);
-  pareto::write_front_csv(out / "front.csv", front);
-  std::cout << fmt::format(
-      "{}: mean return ({:.6g}, {:.6g}), scalarised at tau_1 {:.2f}: {:.6g}, f1_secrecy_bps_hz "
-      "{:.6g}, f2_energy_j {:.6g}, violation_share {}, {}\n",
-      a.policy, reward_sum[0], reward_sum[1], a.report_tau_1, scalarise(reward_sum, reporting),
-      p.objectives[0], p.objectives[1], *p.extra("violation_share"),
-      p.feasible ? "feasible" : "infeasible");
-  std::cout << "front written to " << (out / "front.csv").string() << "\n";
-}
-
-void run_evaluate(const EvaluateArguments& a) {
-  pin_threads();
-  if (!a.policy.empty()) return run_evaluate_policy(a);
-  const std::string& checkpoint = a.checkpoint;
-  const std::size_t episodes = a.episodes;
-  const std::string& out = a.out;
-  Loaded l = load_trained(checkpoint);
-  const AgentConfig& config = l.config;
-  std::vector<std::vector<double>> sweep = {{}};
-  if (config.weight_conditioned) sweep = tau_sweep();
-  const auto seeds =
-      evaluation_seeds(episodes, l.state.value("eval_seed_base", std::uint64_t{20250101}));
-  const auto names = l.env->metric_names();
-  const bool ssmc = l.env->name() == "ssmc";
-  pareto::Front front = ssmc ? pareto::make_ssmc_front()
-                             : pareto::Front{{"mean_return"}, {pareto::Direction::maximise}, {}};
-  for (const auto& w : sweep) {
-    const Evaluation e = evaluate_agent(*l.agent, *l.env, seeds, w);
-    pareto::FrontPoint p;
-    p.solver = l.agent->algorithm();
-    p.scenario = ssmc ? (l.state.value("scenario", std::string()).empty()
-                             ? "default"
-                             : l.state.value("scenario", std::string()))
-                      : "pendulum";
-    p.seed = l.state.value("seed", std::uint64_t{0});
-    p.weight = e.weights.size() == 2 ? e.weights[0] : std::nan("");
-    if (ssmc) {
-      // The row of the one front pipeline: the same greedy episodes played as a policy.
-      const Scenario scenario = load_scenario_or_default(l.state.value("scenario", std::string()));
-      AgentPolicy policy(*l.agent, l.config.keep_in_region);
-      if (!w.empty()) l.agent->set_weights(w);
-      const std::vector<EpisodeResult> played = play_on_seeds(scenario, policy, seeds, nullptr);
-      const pareto::FrontPoint row =
-          pareto::played_front_point(played, scenario, p.solver, p.seed, p.weight);
-      p.scenario = row.scenario;
-      p.objectives = row.objectives;
-      p.feasible = row.feasible;
-      p.extras = row.extras;
-    } else {
-      p.objectives = {e.mean_reward_sum[0]};
-      p.extras.push_back({"episodes", std::to_string(episodes)});
-    }
-    p.extras.push_back(
-        {"mean_scalarised_return", fmt::format("{:.17g}", e.mean_scalarised_return)});
-    p.extras.push_back({"env_steps", std::to_string(l.state.value("env_steps", std::uint64_t{0}))});
-    std::cout << fmt::format("tau_1 {:.2f}: mean scalarised return {:.6g}", p.weight,
-                             e.mean_scalarised_return);
-    if (ssmc && !config.weight_conditioned && e.weights[0] != a.report_tau_1)
-      std::cout << fmt::format(" (at tau_1 {:.2f}: {:.6g})", a.report_tau_1,
-                               scalarise(e.mean_reward_sum, two_objective_weights(a.report_tau_1)));
-    front.points.push_back(std::move(p));
-    for (std::size_t k = 0; k < names.size(); ++k)
-      std::cout << fmt::format(", {} {:.6g}", names[k], e.metric_means[k]);
-    std::cout << "\n";
-  }
-  fs::create_directories(out);
-  pareto::write_front_csv(fs::path(out) / "front.csv", front);
-  std::cout << "front written to " << (fs::path(out) / "front.csv").string() << "\n";
-  if (a.trajectories) {
-    if (!ssmc) throw std::invalid_argument("--trajectories needs an agent trained on --env ssmc");
-    AgentPolicy policy(*l.agent, l.config.keep_in_region);
-    const fs::path dir(out);
-    play_on_seeds(load_scenario_or_default(l.state.value("scenario", std::string())), policy, seeds,
-                  &dir);
-  }
-}
-
 void run_bench_inference(const std::string& checkpoint, std::size_t decisions) {
   pin_threads();
   Loaded l = load_trained(checkpoint);
@@ -316,31 +184,6 @@ void add_cli(CLI::App& app) {
   train_cmd->add_option("--set", args->overrides, "agent parameter key=value (repeatable)");
   train_cmd->add_flag("--no-progress", args->no_progress, "no progress bar");
   train_cmd->callback([args] { run_train(*args); });
-
-  auto eval = std::make_shared<EvaluateArguments>();
-  CLI::App* eval_cmd = app.add_subcommand(
-      "evaluate", "evaluate a trained agent (or a scripted baseline) and write its front");
-  auto* from_checkpoint =
-      eval_cmd->add_option("--checkpoint", eval->checkpoint, "DIR/checkpoint of ssmc train");
-  auto* from_policy = eval_cmd->add_option(
-      "--policy", eval->policy, "a scripted baseline instead: hover, greedy or random (ssmc)");
-  from_checkpoint->excludes(from_policy);
-  eval_cmd->add_option("--scenario", eval->scenario,
-                       "scenario TOML of --policy (default scenario when absent)");
-  eval_cmd->add_option("--episodes", eval->episodes,
-                       "episodes per weight on the fixed evaluation seeds (default 10)");
-  eval_cmd
-      ->add_option("--report-weight", eval->report_tau_1,
-                   "tau_1 the returns are also scalarised with (default 0.5)")
-      ->check(CLI::Range(0.0, 1.0));
-  eval_cmd->add_option("--out", eval->out, "output folder (front.csv)")->required();
-  eval_cmd->add_flag("--trajectories", eval->trajectories,
-                     "also write trajectory_K.csv of each evaluation episode (ssmc)");
-  eval_cmd->callback([eval] {
-    if (eval->checkpoint.empty() && eval->policy.empty())
-      throw std::invalid_argument("ssmc evaluate: give --checkpoint DIR or --policy NAME");
-    run_evaluate(*eval);
-  });
 
   // Other areas may add their own `bench` subcommands: share the parent.
   CLI::App* bench_cmd = nullptr;  // CLI11 2.1 has no get_subcommand_no_throw

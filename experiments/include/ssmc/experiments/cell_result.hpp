@@ -32,6 +32,9 @@ struct CellResult {
   std::vector<EvaluationPoint> evaluations;
   std::optional<pareto::Front> front;  // the SSMC front (f1 maximised, f2 minimised)
   std::string trajectory_csv;          // ssmc::trajectory_csv of the run's played episode
+  // A cell that plays several episodes (option evaluation_seeds): one trajectory per episode, in
+  // seed order, for `ssmc evaluate --trajectories`; sweeps store only trajectory_csv.
+  std::vector<std::string> episode_trajectories_csv;
 };
 
 // The message of a finished cell between MPI ranks.

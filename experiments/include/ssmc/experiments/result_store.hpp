@@ -7,6 +7,9 @@
 // MiB on) is refused with a clear error and left byte for byte untouched.
 #include <cstdint>
 #include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -15,6 +18,7 @@
 #include "ssmc/experiments/cell_result.hpp"
 #include "ssmc/experiments/detail/sqlite.hpp"
 #include "ssmc/experiments/study.hpp"
+#include "ssmc/pareto/front.hpp"
 
 namespace ssmc::experiments {
 
@@ -68,6 +72,48 @@ struct ExperimentStatus {
   std::int64_t failed = 0;
 };
 
+// What the store holds of a finished run (status 'done'), for reports and readers.
+struct StoredRun {
+  std::string key, parameters_hash, scenario_hash, solver, kind;
+  std::uint64_t seed = 0;
+  std::map<std::string, double> metrics;
+  // The run's front rows in stored order (solver and seed filled in, scenario left empty for the
+  // reader to label); empty for kinds without a front.
+  std::vector<pareto::FrontPoint> front;
+};
+
+struct StoredGridPoint {
+  std::string parameters_hash;
+  nlohmann::json parameters;  // the scenario overrides of the grid point ({} for none)
+};
+
+struct StoredCurve {
+  std::string run_key, curve, x_name;
+  double x = 0.0, y = 0.0;  // one row per point
+};
+
+struct StoredEvaluation {
+  std::string run_key;
+  std::int64_t episode = 0, step = 0;
+  double f1_secrecy_bps_hz = 0.0, f2_energy_j = 0.0;
+};
+
+struct StoredTrajectory {
+  std::string run_key, csv;
+};
+
+// One metric of one run, with the run's identity, options and grid point: the tidy table of every
+// run of every experiment (a run without metrics has one row with an empty metric).
+struct StoredMetricRow {
+  std::string experiment, run_key, solver, kind, name;
+  std::int64_t seed = 0;
+  std::string status;
+  double wall_s = 0.0;
+  std::string options_json, parameters_json = "{}";
+  std::optional<std::string> metric;
+  double value = 0.0;
+};
+
 class ResultStore {
  public:
   // For writing. Creates the database when `path` does not exist (atomically: built beside it,
@@ -90,6 +136,18 @@ class ResultStore {
   // is a StorageError; nothing of the run is kept then.
   bool commit(const Cell& cell, const CellResult* result, const RunRecord& record);
   std::vector<ExperimentStatus> status();
+
+  // Reading an experiment back (every query of the schema lives in result_store.cpp).
+  std::string experiment_description(const std::string& experiment);
+  std::vector<StoredGridPoint> grid_points(const std::string& experiment);
+  // Finished runs with their metrics and front rows, in no particular order.
+  std::vector<StoredRun> finished_runs(const std::string& experiment);
+  // Points of every curve of finished runs, ordered by run key, curve name and index.
+  std::vector<StoredCurve> curves(const std::string& experiment);
+  std::vector<StoredEvaluation> evaluations(const std::string& experiment);
+  std::vector<StoredTrajectory> trajectories(const std::string& experiment);
+  // Every run of every experiment (any status), ordered by experiment, solver, seed, run, metric.
+  std::vector<StoredMetricRow> metric_rows();
 
   detail::Connection& connection() { return db_; }
   const std::filesystem::path& path() const { return db_.path(); }

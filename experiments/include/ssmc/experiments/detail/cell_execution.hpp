@@ -1,5 +1,6 @@
 #pragma once
 // Running one cell with its timing record, shared by the thread and the MPI runners.
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -18,5 +19,8 @@ struct Execution {
 Execution execute(const Cell& cell, const std::string& worker);
 std::string host_name();
 std::string describe(const Cell& cell);  // "greedy seed 3 {radio.interference_limit_dbm: -90}"
+// "elapsed 1m05s, ETA 3m10s": the sweep's time so far and the rest at the pace of the cells run
+// by this sweep (`finished` of them, `remaining` left); no ETA before the first.
+std::string progress_note(double elapsed_s, std::size_t finished, std::size_t remaining);
 
 }  // namespace ssmc::experiments::detail

@@ -1,6 +1,8 @@
 #pragma once
 // The `drl` cell kind: a deep-RL agent of ssmc::drl trained on the environment of the cell's grid
 // point, then played (deterministic actions) on the realisation of the cell's seed.
+#include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -23,9 +25,16 @@ std::vector<std::string> drl_algorithm_names();
 //   front         — the played episode's point; a weight-conditioned agent plays tau_1 = 0, 0.1,
 //                   ..., 1 and the front holds every point;
 //   trajectory    — the played episode at the reporting weight.
+// With option `checkpoint` (a folder of `ssmc train`), the agent is loaded instead: no training
+// curves, train_steps and selected_at_env_steps from its trainer.json. With `evaluation_seeds`,
+// the row pools that many episodes (episode_metrics.hpp, played_result).
 CellResult run_drl_cell(const Cell& cell);
 // The options of a drl cell as the cell would read them (std::invalid_argument naming the option);
 // the sweep calls it for every variant before any cell runs.
 void check_drl_cell(const Cell& cell);
+// The trainer.json of a checkpoint folder, refused (std::invalid_argument naming the option) when
+// it is missing or damaged, holds an agent of another algorithm than the cell's or of another
+// environment than ssmc.
+nlohmann::json checkpoint_state(const Cell& cell, const std::filesystem::path& folder);
 
 }  // namespace ssmc::experiments::detail

@@ -2,7 +2,9 @@
 // The metrics, curves, one-point front and trajectory of one played episode, shared by every cell
 // kind that ends in an environment episode (policies, replayed offline decisions, DRL evaluation).
 #include <chrono>
+#include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "ssmc/experiments/cell.hpp"
@@ -19,6 +21,20 @@ namespace ssmc::experiments::detail {
 // Curves: secrecy_per_slot, energy_per_slot. Front: the episode's row (played_point.hpp).
 CellResult episode_result(const EpisodeResult& episode, const ReferenceRates& reference,
                           const Cell& cell);
+
+// The episodes a cell plays: one on its own seed, or, with the option evaluation_seeds = n > 0, n
+// episodes on the fixed seeds derive_seed(seed, "evaluation", k) (ssmc/evaluation_seeds.hpp) —
+// `ssmc evaluate` is such a cell with seed kEvaluationSeedBase, so it plays the trainer's
+// evaluation seeds. Throws std::invalid_argument for an option of the wrong type.
+std::vector<std::uint64_t> played_seeds(const Cell& cell);
+
+// episode_result of the first episode, with the front row and the metrics f1_secrecy_bps_hz,
+// f2_energy_j, reward_*_sum, scalarised_return (means), slots, c5/c6/c7_violations,
+// out_of_region_slots (totals), violation_share, hard_violation_slots and feasible pooled over
+// every episode (the one rule judges pooled slots), and metric `episodes`. The row's seed is the
+// cell's. Curves and trajectory_csv are the first episode's; episode_trajectories_csv holds one
+// per episode. One episode gives exactly episode_result.
+CellResult played_result(std::span<const EpisodeResult> episodes, const Cell& cell);
 
 // Times each decision of the wrapped policy (appendix D: decision latency).
 class TimedPolicy final : public Policy {
