@@ -215,8 +215,7 @@ void check_toml_limits(std::string_view text, std::string_view source) {
 std::string shown_in_message(std::string_view text) {
   constexpr std::size_t whole = 64, kept = 60;
   if (text.size() <= whole) return std::string(text);
-  return std::string(text.substr(0, kept)) + "... (" + std::to_string(text.size()) +
-         " characters)";
+  return std::string(text.substr(0, kept)) + "... (" + std::to_string(text.size()) + " characters)";
 }
 
 }  // namespace ssmc
