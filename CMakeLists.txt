@@ -14,6 +14,9 @@ option(SSMC_BUILD_TESTS "Build the Catch2 tests" ON)
 option(SSMC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SSMC_WITH_TORCH "Build the deep-RL solvers on LibTorch" ON)
 option(SSMC_WITH_MPI "Build MPI support for distributed sweeps" ON)
+# LibTorch's headers take about 20 s to parse per translation unit, more than half of a deep-RL
+# file's compile time; the deep-RL library and its tests precompile them once per target.
+option(SSMC_PRECOMPILE_TORCH "Precompile LibTorch's headers for the deep-RL targets" ON)
 
 # Warnings are a private build setting, never a usage requirement.
 add_library(ssmc_warnings INTERFACE)

@@ -12,6 +12,9 @@ target_link_libraries(ssmc_drl
   PUBLIC ssmc::core ssmc::pareto ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt ${CMAKE_DL_LIBS} ssmc_warnings)
 target_compile_options(ssmc_drl PRIVATE -Wno-unused-parameter)
+if(SSMC_PRECOMPILE_TORCH)
+  target_precompile_headers(ssmc_drl PRIVATE <torch/torch.h>)
+endif()
 set_target_properties(ssmc_drl PROPERTIES POSITION_INDEPENDENT_CODE ON)
 set_target_properties(ssmc_drl PROPERTIES EXPORT_NAME drl)  # the CMake package
 install(TARGETS ssmc_drl EXPORT ssmcTargets)

@@ -2,4 +2,9 @@
 if(TARGET ssmc::drl)
   file(GLOB ssmc_drl_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   ssmc_add_test_executable(ssmc_drl_tests SOURCES ${ssmc_drl_test_sources} LIBS ssmc::drl)
+  if(SSMC_PRECOMPILE_TORCH)
+    # Its own precompiled header: the library's is built with other flags. LibTorch comes first in
+    # every file this way, before Catch, so Catch's CHECK is the one defined (glog has one too).
+    target_precompile_headers(ssmc_drl_tests PRIVATE <torch/torch.h>)
+  endif()
 endif()

@@ -2,8 +2,6 @@
 // Shared by the DDPG, TD3 and PPO tests: the seeded Pendulum-v1 learning check of the issue (mean
 // return over 10 evaluation episodes on fixed seeds after a budget of environment steps) and a
 // checkpoint round trip that must resume to the same actions, bit for bit.
-#include <catch2/catch.hpp>
-
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -14,6 +12,8 @@
 #include "ssmc/drl/factory.hpp"
 #include "ssmc/env/pendulum.hpp"
 #include "ssmc/random.hpp"
+// Catch last: LibTorch may pull in glog, whose CHECK would otherwise replace Catch's.
+#include <catch2/catch.hpp>
 
 namespace pendulum_check {
 
@@ -33,11 +33,19 @@ inline AgentConfig config(const std::string& algorithm) {
   return c;
 }
 
-// PPO on Pendulum keeps Table III's gamma = 0.9 and lambda = 0.9 (rl-baselines3-zoo's tuned PPO
-// for Pendulum-v1 also uses gamma 0.9); the learning rate is raised to 1e-3 as for the others.
-inline AgentConfig ppo_config() {
+// PPO on Pendulum keeps Table III's gamma = 0.9, lambda = 0.9, clip 0.2 and entropy coefficient
+// 0.01 (rl-baselines3-zoo's tuned PPO for Pendulum-v1 also uses gamma 0.9). The learning rate is
+// Schulman et al. 2017's MuJoCo Adam step size, 3e-4, decayed linearly to a tenth over the
+// check's budget: with a constant 1e-3 the result depended on the seed and on the BLAS kernels
+// (seed 7 reached -264 after 200 000 steps on AVX-512, seed 3 fell back to -1081 after -206),
+// while 3e-4 with the decay ended between -107 and -122 on seeds 1, 2, 3 and 7 and on the
+// AVX2 kernels after 100 000 steps.
+inline AgentConfig ppo_config(std::int64_t budget_steps) {
   AgentConfig c = config("ppo");
   c.discount = 0.9;
+  c.actor_learning_rate = 3e-4;
+  c.critic_learning_rate = 3e-4;
+  c.learning_rate_decay_steps = budget_steps;
   return c;
 }
 

@@ -1,10 +1,8 @@
 // DDPG: a checkpoint round trip and the learning check on Pendulum-v1 (seeded, threshold from
 // the issue: mean return >= -250 over 10 evaluation episodes within 20000 environment steps).
-#include <catch2/catch.hpp>
-
 #include <filesystem>
 
-#include "pendulum_check.hpp"
+#include "pendulum_check.hpp"  // includes Catch, after every LibTorch header
 #include "ssmc/drl/ddpg.hpp"
 
 TEST_CASE("DDPG: registered in the agent factory", "[drl][ddpg]") {

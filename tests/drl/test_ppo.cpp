@@ -1,12 +1,10 @@
 // PPO: the clipped surrogate and the Gaussian log-density on hand cases, a checkpoint round trip,
-// and the learning check on Pendulum-v1 (mean return >= -250 within 200000 environment steps).
-#include <catch2/catch.hpp>
-
+// and the learning check on Pendulum-v1 (mean return >= -250 within 100000 environment steps).
 #include <cmath>
 #include <filesystem>
 #include <numbers>
 
-#include "pendulum_check.hpp"
+#include "pendulum_check.hpp"  // includes Catch, after every LibTorch header
 #include "ssmc/drl/ppo.hpp"
 
 using namespace ssmc::drl;
@@ -47,8 +45,10 @@ TEST_CASE("PPO: a checkpoint resumes to the same numbers", "[drl][ppo]") {
   pendulum_check::checkpoint_round_trip(config, dir);
 }
 
-TEST_CASE("PPO learns Pendulum-v1: mean return >= -250 within 200000 steps", "[drl][ppo][slow]") {
-  const auto result = pendulum_check::train_and_evaluate(pendulum_check::ppo_config(), 200000);
+TEST_CASE("PPO learns Pendulum-v1: mean return >= -250 within 100000 steps", "[drl][ppo][slow]") {
+  constexpr std::int64_t budget_steps = 100000;
+  const auto result =
+      pendulum_check::train_and_evaluate(pendulum_check::ppo_config(budget_steps), budget_steps);
   INFO("mean evaluation return " << result.mean_return);
   CHECK(result.mean_return >= -250.0);
 }

@@ -1,10 +1,8 @@
 // TD3: target policy smoothing and the clipped double-Q target on hand cases, a checkpoint round
 // trip, and the learning check on Pendulum-v1 (seeded, threshold from the issue).
-#include <catch2/catch.hpp>
-
 #include <filesystem>
 
-#include "pendulum_check.hpp"
+#include "pendulum_check.hpp"  // includes Catch, after every LibTorch header
 #include "ssmc/drl/td3.hpp"
 
 using namespace ssmc::drl;

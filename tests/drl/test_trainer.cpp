@@ -348,7 +348,7 @@ TEST_CASE("a run crashed anywhere, also inside a checkpoint write, resumes to th
   fs::remove_all(reference);
 }
 
-TEST_CASE("--resume with no checkpoint yet starts over", "[drl][trainer][resume]") {
+TEST_CASE("resume with no checkpoint yet starts over", "[drl][trainer][resume]") {
   const fs::path out = fresh_temp_dir("ssmc_drl_resume_none");
   fs::create_directories(out);
   TrainerOptions o = resumable_options(out);
