@@ -3,7 +3,8 @@
 # (experiments/studies/comparison.toml, [quick] variant: references, scripted policies, TransSAC and
 # SAC trained 20 000 steps, every offline solver in clairvoyant and planned mode) as a resumable
 # sweep into a SQLite result store, its comparison table printed by `ssmc report`, and every figure
-# drawn from the store by the notebooks. About 10 minutes on 2 cores after the build.
+# drawn from the store by the notebooks. 9 to 22 minutes on 2 cores after the build
+# (README).
 # Outputs under out/main-job/: results.db, report/ (Markdown, CSV, JSON), figures/ (PNG, PDF, index.html).
 set -euo pipefail
 cd "$(dirname "$0")/.."
