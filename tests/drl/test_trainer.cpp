@@ -6,6 +6,8 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "ssmc/drl/checkpoint.hpp"
 #include "ssmc/drl/detail/progress_bar.hpp"
@@ -19,6 +21,14 @@ using namespace ssmc::drl;
 namespace fs = std::filesystem;
 
 namespace {
+
+// The comma-separated fields of one line of the trainer's CSV logs (no quoting in them).
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::istringstream row(line);
+  for (std::string field; std::getline(row, field, ',');) fields.push_back(field);
+  return fields;
+}
 
 // Pendulum that raises SIGINT at a given step, as Ctrl-C would.
 class InterruptingPendulum final : public TrainingEnvironment {
@@ -111,12 +121,9 @@ TEST_CASE("DIR/best holds the snapshot with the best validation score", "[drl][t
   std::uint64_t best_steps = 0;
   std::size_t rows = 0;
   while (std::getline(csv, line)) {
-    std::istringstream row(line);
-    std::string steps, episodes, score, flag;
-    std::getline(row, steps, ',');
-    std::getline(row, episodes, ',');
-    std::getline(row, score, ',');
-    std::getline(row, flag, ',');
+    const auto fields = csv_fields(line);
+    REQUIRE(fields.size() == 4);
+    const std::string &steps = fields[0], &score = fields[2], &flag = fields[3];
     const bool better = std::stod(score) > running_best;
     CHECK(flag == (better ? "1" : "0"));
     if (better) {
@@ -373,14 +380,10 @@ TEST_CASE("training.csv logs returns, gradient steps and SAC's losses per interv
   std::size_t rows = 0;
   while (std::getline(in, line)) {
     ++rows;
-    std::istringstream row(line);
-    std::string steps, episodes, name, value;
-    std::getline(row, steps, ',');
-    std::getline(row, episodes, ',');
-    std::getline(row, name, ',');
-    std::getline(row, value, ',');
-    names.insert(name);
-    CHECK(std::isfinite(std::stod(value)));
+    const auto fields = csv_fields(line);
+    REQUIRE(fields.size() == 4);
+    names.insert(fields[2]);
+    CHECK(std::isfinite(std::stod(fields[3])));
   }
   for (const char* name : {"episode_return", "episode_return_1", "gradient_steps", "loss_critic",
                            "loss_actor", "loss_alpha", "entropy_coefficient", "q_mean"})
