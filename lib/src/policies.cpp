@@ -51,8 +51,8 @@ double expected_secrecy(const env::SsmcEnv& env, std::size_t uav, const Eigen::V
   for (std::size_t v = 0; v < r.alice_track.size(); ++v) {
     const Eigen::Vector3d a = r.alice_position(v, k);
     const double signal = eirp * s2v_power_gain(s.s2v, (sat - a).norm(), S2vDraw{});
-    secrecy += secrecy_rate_bps_hz(rate_bps_hz(signal, jamming_at(a, c.uav_gain), c.noise_w),
-                                   strongest_eve);
+    const double jamming_w = jamming_in_alice_rate(c, jamming_at(a, c.uav_gain));
+    secrecy += secrecy_rate_bps_hz(rate_bps_hz(signal, jamming_w, c.noise_w), strongest_eve);
   }
   return secrecy / static_cast<double>(r.alice_track.size());
 }

@@ -179,6 +179,12 @@ void RadioParameters::describe(FieldList& f) {
             0.0, 1.0);
 }
 
+void JammingParameters::describe(FieldList& f) {
+  f.flag("alice_cancels", alice_cancels,
+         "Alice knows the jamming sequence and removes it: her rate (Eq. 8) carries no UAV "
+         "interference, C6 still limits it; false = Eq. 8 as printed (docs/model.md)");
+}
+
 void S2vChannelParameters::describe(FieldList& f) {
   f.real("path_loss_constant_db", path_loss_constant_db, "C_S of Eq. 5 (Table II)", kPathLossMin_db,
          kPathLossMax_db)
@@ -283,6 +289,7 @@ std::vector<SectionRef> single_sections(Scenario& s) {
           {"uav_model", fields_of(s.uav)},
           {"propulsion", fields_of(s.propulsion)},
           {"radio", fields_of(s.radio)},
+          {"jamming", fields_of(s.jamming)},
           {"channel_s2v", fields_of(s.s2v)},
           {"channel_u2v", fields_of(s.u2v)},
           {"reward", fields_of(s.reward)},
@@ -300,6 +307,7 @@ const char* const kSectionDocs[][2] = {
     {"uav_model", "UAV limits, C4, C5 and antenna"},
     {"propulsion", "Rotary-wing propulsion power, Eq. 11 (Zeng, Xu, Zhang 2019, Table I)"},
     {"radio", "Receivers, noise and interference limit"},
+    {"jamming", "Whose rate the UAV's jamming enters (docs/model.md)"},
     {"channel_s2v", "Satellite-to-vessel channel, Eqs. 4-5"},
     {"channel_u2v", "UAV-to-vessel channel, Eqs. 6-7"},
     {"reward", "MDP reward, Eq. 18 (docs/model.md)"},

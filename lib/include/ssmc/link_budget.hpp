@@ -24,7 +24,15 @@ struct LinkConstants {
   double uav_gain;              // G_U, linear
   double eve_jamming_gain;      // G_UE, linear
   double interference_limit_w;  // I_0
+  bool alice_cancels_jamming;   // [jamming] alice_cancels
 };
+
+// The jamming that enters Alice's rate (Eq. 8) when `jamming_w` reaches her: all of it as printed,
+// none when she removes the known sequence. C6 is checked on `jamming_w` either way.
+template <class T>
+T jamming_in_alice_rate(const LinkConstants& c, const T& jamming_w) {
+  return c.alice_cancels_jamming ? T(0.0) : jamming_w;
+}
 
 template <class T>
 struct SlotLinks {
@@ -87,8 +95,8 @@ SlotLinks<T> evaluate_links(const Scenario& s, const LinkConstants& c, const Rea
     if (v == 0 || out.rate_eve_bps_hz[v] > strongest_eve) strongest_eve = out.rate_eve_bps_hz[v];
   }
   for (std::size_t v = 0; v < na; ++v) {
-    out.rate_alice_bps_hz.push_back(
-        rate_bps_hz(T(out.signal_alice_w[v]), out.jamming_alice_w[v], c.noise_w));
+    out.rate_alice_bps_hz.push_back(rate_bps_hz(
+        T(out.signal_alice_w[v]), jamming_in_alice_rate(c, out.jamming_alice_w[v]), c.noise_w));
     out.secrecy_bps_hz += secrecy_rate_bps_hz(out.rate_alice_bps_hz[v], strongest_eve);
   }
   out.secrecy_bps_hz /= T(static_cast<double>(na));

@@ -141,6 +141,15 @@ struct RewardParameters {                     // Eq. 18, docs/model.md
   void describe(FieldList& f);
 };
 
+// Whose rate the UAV's jamming enters (docs/model.md, "Two readings of the jamming").
+struct JammingParameters {
+  // false (the paper as printed): Alice's rate of Eq. 8 counts the UAV's interference like Eve's.
+  // true: Alice knows the jamming sequence and subtracts it, so her rate carries no UAV
+  // interference; C6 still limits the interference that reaches her.
+  bool alice_cancels = false;
+  void describe(FieldList& f);
+};
+
 // What the MDP state holds beyond Eq. 16 (docs/model.md, docs/environment.md).
 struct StateParameters {
   // The UAV's velocity over the last slot. Eq. 11's kinetic term makes a slot's energy depend on
@@ -170,6 +179,7 @@ struct Scenario {
   std::vector<UavStart> uavs{UavStart{}};
   PropulsionParameters propulsion;
   RadioParameters radio;
+  JammingParameters jamming;
   S2vChannelParameters s2v;
   U2vChannelParameters u2v;
   RewardParameters reward;
