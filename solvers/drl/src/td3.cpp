@@ -1,18 +1,29 @@
+// The deterministic-actor off-policy family: TD3 and DDPG as one agent. DDPG is TD3 with one
+// critic, an actor update at every critic update and no target policy smoothing (the way
+// Stable-Baselines3 derives its DDPG from its TD3), with Lillicrap et al.'s Ornstein-Uhlenbeck
+// exploration instead of Fujimoto et al.'s Gaussian noise (Table III keeps both papers' choices).
+// Each variant draws from its own named random streams and keeps its own checkpoint layout, so a
+// DDPG run gives the numbers it gave as a separate class, bit for bit.
 #include "ssmc/drl/td3.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "ssmc/drl/checkpoint.hpp"
+#include "ssmc/drl/ddpg.hpp"
 #include "ssmc/drl/detail/off_policy_updates.hpp"
 #include "ssmc/drl/flat_parameters.hpp"
 #include "ssmc/drl/learning_rate_schedule.hpp"
 #include "ssmc/drl/mlp.hpp"
 #include "ssmc/drl/observation_normaliser.hpp"
+#include "ssmc/drl/ou_noise.hpp"
 #include "ssmc/drl/replay_buffer.hpp"
 #include "ssmc/drl/scalarisation.hpp"
 #include "ssmc/drl/soft_update.hpp"
@@ -27,11 +38,27 @@ torch::Tensor row_tensor(const std::vector<float>& values) {
       .reshape({1, static_cast<std::int64_t>(values.size())});
 }
 
-class Td3Agent final : public Agent {
+// What sets TD3 and DDPG apart (Fujimoto et al. 2018 against Lillicrap et al. 2016).
+struct Variant {
+  std::string name;     // algorithm(), the random streams' prefix, messages
+  std::size_t critics;  // 2: clipped double-Q (twin_min_target); 1: the plain Bellman target
+  // TD3's delayed policy updates (config.policy_delay) and target policy smoothing
+  // (config.target_noise, target_noise_clip); DDPG updates the actor at every critic update.
+  bool delayed_and_smoothed;
+  // Exploration: Ornstein-Uhlenbeck (config.ou_theta, ou_sigma; reset per training episode) or
+  // memoryless Gaussian noise of std config.exploration_noise.
+  bool ornstein_uhlenbeck;
+};
+
+const Variant kTd3{"td3", 2, true, false};
+const Variant kDdpg{"ddpg", 1, false, true};
+
+class DeterministicActorCritic final : public Agent {
  public:
-  Td3Agent(const AgentConfig& config, std::size_t observation_size, std::size_t action_size,
-           std::size_t reward_size)
-      : config_(config),
+  DeterministicActorCritic(Variant variant, const AgentConfig& config, std::size_t observation_size,
+                           std::size_t action_size, std::size_t reward_size)
+      : variant_(std::move(variant)),
+        config_(config),
         observation_size_(observation_size),
         action_size_(action_size),
         reward_size_(reward_size),
@@ -39,27 +66,35 @@ class Td3Agent final : public Agent {
         normaliser_(observation_size, config.normalise_observations),
         buffer_(static_cast<std::size_t>(config.replay_capacity), observation_size, action_size,
                 reward_size),
-        replay_rng_(static_cast<std::uint64_t>(config.seed), "td3_replay"),
-        action_rng_(static_cast<std::uint64_t>(config.seed), "td3_action"),
-        target_noise_rng_(static_cast<std::uint64_t>(config.seed), "td3_target_noise") {
-    torch::manual_seed(derive_seed(static_cast<std::uint64_t>(config.seed), "td3_init"));
+        replay_rng_(seed(), variant_.name + "_replay"),
+        action_rng_(seed(), variant_.name + "_action") {
+    if (variant_.ornstein_uhlenbeck)
+      ou_noise_.emplace(action_size, OuNoiseOptions{config.ou_theta, config.ou_sigma});
+    if (variant_.delayed_and_smoothed)
+      target_noise_rng_.emplace(seed(), variant_.name + "_target_noise");
+    torch::manual_seed(derive_seed(seed(), variant_.name + "_init"));
     const auto obs = static_cast<std::int64_t>(observation_size);
     const auto act = static_cast<std::int64_t>(action_size);
     const auto rew = static_cast<std::int64_t>(reward_size);
     const auto hidden = hidden_sizes(config.hidden_width, config.hidden_depth);
     actor_ = Mlp(MlpOptions{obs, hidden, act, 3e-3});
     actor_target_ = Mlp(MlpOptions{obs, hidden, act, 3e-3});
-    critic1_ = VectorCritic(obs + act, hidden, rew);
-    critic2_ = VectorCritic(obs + act, hidden, rew);
-    critic1_target_ = VectorCritic(obs + act, hidden, rew);
-    critic2_target_ = VectorCritic(obs + act, hidden, rew);
+    for (std::size_t k = 0; k < variant_.critics; ++k)
+      critics_.push_back(VectorCritic(obs + act, hidden, rew));
+    for (std::size_t k = 0; k < variant_.critics; ++k)
+      critic_targets_.push_back(VectorCritic(obs + act, hidden, rew));
     hard_update(*actor_target_, *actor_);
-    hard_update(*critic1_target_, *critic1_);
-    hard_update(*critic2_target_, *critic2_);
+    for (std::size_t k = 0; k < variant_.critics; ++k)
+      hard_update(*critic_targets_[k], *critics_[k]);
     actor_parameters_ = FlatParameters({actor_->parameters()});
-    critic_parameters_ = FlatParameters({critic1_->parameters(), critic2_->parameters()});
-    target_parameters_ = FlatParameters({actor_target_->parameters(), critic1_target_->parameters(),
-                                         critic2_target_->parameters()});
+    std::vector<std::vector<torch::Tensor>> critic_groups,
+        target_groups{actor_target_->parameters()};
+    for (std::size_t k = 0; k < variant_.critics; ++k) {
+      critic_groups.push_back(critics_[k]->parameters());
+      target_groups.push_back(critic_targets_[k]->parameters());
+    }
+    critic_parameters_ = FlatParameters(critic_groups);
+    target_parameters_ = FlatParameters(target_groups);
     actor_optimizer_ =
         std::make_unique<torch::optim::Adam>(std::vector<torch::Tensor>{actor_parameters_.leaf()},
                                              torch::optim::AdamOptions(config.actor_learning_rate));
@@ -69,15 +104,20 @@ class Td3Agent final : public Agent {
     refresh_weights();
   }
 
-  std::string algorithm() const override { return "td3"; }
+  std::string algorithm() const override { return variant_.name; }
 
-  // Gaussian exploration noise is memoryless, so there is nothing to reset per episode.
-  void begin_episode(std::uint64_t, bool) override { episode_step_ = 0; }
+  // The OU process restarts at mu in every training episode; Gaussian noise is memoryless.
+  // Evaluation acts without noise.
+  void begin_episode(std::uint64_t episode_seed, bool training) override {
+    if (training && ou_noise_) ou_noise_->reset(episode_seed);
+    episode_step_ = 0;
+  }
 
   std::vector<double> act(std::span<const double> observation, bool explore) override {
     if (observation.size() != observation_size_)
-      throw std::invalid_argument(fmt::format("td3: observation has {} entries, expected {}",
-                                              observation.size(), observation_size_));
+      throw std::invalid_argument(fmt::format("{}: observation has {} entries, expected {}",
+                                              variant_.name, observation.size(),
+                                              observation_size_));
     std::vector<double> action(action_size_);
     if (explore && buffer_.total_added() < static_cast<std::uint64_t>(config_.warmup_steps)) {
       for (double& a : action) a = action_rng_.uniform(-1.0, 1.0);
@@ -86,8 +126,13 @@ class Td3Agent final : public Agent {
     torch::NoGradGuard no_grad;
     const auto mean = torch::tanh(actor_->forward(row_tensor(normaliser_.normalise(observation))));
     const auto mean_a = mean.accessor<float, 2>();
+    const std::vector<double>* ou = explore && ou_noise_ ? &ou_noise_->sample() : nullptr;
     for (std::size_t i = 0; i < action_size_; ++i) {
-      const double noise = explore ? config_.exploration_noise * action_rng_.normal() : 0.0;
+      double noise = 0.0;
+      if (ou)
+        noise = (*ou)[i];
+      else if (explore)
+        noise = config_.exploration_noise * action_rng_.normal();
       const double a = mean_a[0][static_cast<std::int64_t>(i)] + noise;
       action[i] = std::clamp(a, -1.0, 1.0);
     }
@@ -114,8 +159,8 @@ class Td3Agent final : public Agent {
 
   void set_weights(std::span<const double> weights) override {
     if (weights.size() != reward_size_)
-      throw std::invalid_argument(
-          fmt::format("td3: {} weights given for {} objectives", weights.size(), reward_size_));
+      throw std::invalid_argument(fmt::format("{}: {} weights given for {} objectives",
+                                              variant_.name, weights.size(), reward_size_));
     check_weights(weights, "weights");
     weights_.assign(weights.begin(), weights.end());
     refresh_weights();
@@ -133,13 +178,17 @@ class Td3Agent final : public Agent {
     m["gradient_steps"] = gradient_steps_;
     m["last_env_step"] = last_env_step_;
     m["episode_step"] = episode_step_;
-    m["critic_updates"] = critic_updates_;
+    if (variant_.delayed_and_smoothed) m["critic_updates"] = critic_updates_;
+    if (ou_noise_) {
+      m["ou_seed"] = ou_noise_->seed();
+      m["ou_steps"] = ou_noise_->steps();
+    }
     writer.add_module("actor", *actor_);
     writer.add_module("actor_target", *actor_target_);
-    writer.add_module("critic1", *critic1_);
-    writer.add_module("critic2", *critic2_);
-    writer.add_module("critic1_target", *critic1_target_);
-    writer.add_module("critic2_target", *critic2_target_);
+    for (std::size_t k = 0; k < variant_.critics; ++k)
+      writer.add_module(critic_name(k), *critics_[k]);
+    for (std::size_t k = 0; k < variant_.critics; ++k)
+      writer.add_module(critic_name(k) + "_target", *critic_targets_[k]);
     writer.add_optimizer("actor_optimizer", *actor_optimizer_);
     writer.add_optimizer("critic_optimizer", *critic_optimizer_);
     std::ostringstream buffer, normaliser;
@@ -149,7 +198,7 @@ class Td3Agent final : public Agent {
     writer.add_blob("normaliser", normaliser.str());
     writer.add_rng("replay_rng", replay_rng_);
     writer.add_rng("action_rng", action_rng_);
-    writer.add_rng("target_noise_rng", target_noise_rng_);
+    if (target_noise_rng_) writer.add_rng("target_noise_rng", *target_noise_rng_);
     writer.commit();
   }
 
@@ -162,10 +211,10 @@ class Td3Agent final : public Agent {
     reader.require("hidden_depth", config_.hidden_depth);
     reader.load_module("actor", *actor_);
     reader.load_module("actor_target", *actor_target_);
-    reader.load_module("critic1", *critic1_);
-    reader.load_module("critic2", *critic2_);
-    reader.load_module("critic1_target", *critic1_target_);
-    reader.load_module("critic2_target", *critic2_target_);
+    for (std::size_t k = 0; k < variant_.critics; ++k)
+      reader.load_module(critic_name(k), *critics_[k]);
+    for (std::size_t k = 0; k < variant_.critics; ++k)
+      reader.load_module(critic_name(k) + "_target", *critic_targets_[k]);
     reader.load_optimizer("actor_optimizer", *actor_optimizer_);
     reader.load_optimizer("critic_optimizer", *critic_optimizer_);
     std::istringstream buffer(reader.blob("replay")), normaliser(reader.blob("normaliser"));
@@ -173,47 +222,70 @@ class Td3Agent final : public Agent {
     normaliser_.read(normaliser);
     replay_rng_ = reader.rng("replay_rng");
     action_rng_ = reader.rng("action_rng");
-    target_noise_rng_ = reader.rng("target_noise_rng");
+    if (target_noise_rng_) target_noise_rng_ = reader.rng("target_noise_rng");
     const auto& m = reader.manifest();
     weights_ = m.at("weights").get<std::vector<double>>();
     refresh_weights();
     gradient_steps_ = m.at("gradient_steps").get<std::uint64_t>();
     last_env_step_ = m.at("last_env_step").get<std::uint64_t>();
     episode_step_ = m.at("episode_step").get<std::size_t>();
-    critic_updates_ = m.at("critic_updates").get<std::uint64_t>();
+    // Without delayed updates every gradient step updates the critics once.
+    critic_updates_ = variant_.delayed_and_smoothed ? m.at("critic_updates").get<std::uint64_t>()
+                                                    : gradient_steps_;
+    if (ou_noise_)
+      ou_noise_->restore(m.at("ou_seed").get<std::uint64_t>(),
+                         m.at("ou_steps").get<std::uint64_t>());
   }
 
  private:
+  std::uint64_t seed() const { return static_cast<std::uint64_t>(config_.seed); }
+
+  // The checkpoint names: "critic" for DDPG's one, "critic1", "critic2" for TD3's twins.
+  std::string critic_name(std::size_t k) const {
+    return variant_.critics == 1 ? std::string("critic") : "critic" + std::to_string(k + 1);
+  }
+
   void refresh_weights() {
     weights_tensor_ =
         torch::tensor(std::vector<float>(weights_.begin(), weights_.end()), torch::kFloat32);
   }
 
-  std::pair<double, double> gradient_step() {
-    const auto batch_size = config_.batch_size;
-    const ReplayBatch batch = buffer_.sample(static_cast<std::size_t>(batch_size), replay_rng_);
-    const auto observation = normaliser_.normalise(batch.observation);
-    const auto next_observation = normaliser_.normalise(batch.next_observation);
-
-    torch::Tensor target;
-    {
-      torch::NoGradGuard no_grad;
+  // The Bellman target of every critic: y = r + γ (1 − d) Q'(s', a'), with a' the target actor's
+  // action (smoothed for TD3) and Q' the one target critic or the twins' clipped minimum.
+  torch::Tensor bellman_target(const ReplayBatch& batch, const torch::Tensor& next_observation) {
+    torch::NoGradGuard no_grad;
+    torch::Tensor next_action = torch::tanh(actor_target_->forward(next_observation));
+    if (variant_.delayed_and_smoothed) {
+      const auto batch_size = config_.batch_size;
       std::vector<float> z(static_cast<std::size_t>(batch_size) * action_size_);
-      for (float& v : z) v = static_cast<float>(target_noise_rng_.normal());
+      for (float& v : z) v = static_cast<float>(target_noise_rng_->normal());
       const auto normal = torch::tensor(z, torch::kFloat32)
                               .reshape({batch_size, static_cast<std::int64_t>(action_size_)});
-      const auto next_action =
-          smoothed_target_action(torch::tanh(actor_target_->forward(next_observation)), normal,
-                                 config_.target_noise, config_.target_noise_clip);
-      const auto next_q = twin_min_target(critic1_target_->forward({next_observation, next_action}),
-                                          critic2_target_->forward({next_observation, next_action}),
-                                          weights_tensor_);
-      target = batch.reward + config_.discount * (1.0 - batch.terminated) * next_q;
+      next_action = smoothed_target_action(next_action, normal, config_.target_noise,
+                                           config_.target_noise_clip);
     }
-    const auto q1 = critic1_->forward({observation, batch.action});
-    const auto q2 = critic2_->forward({observation, batch.action});
-    const auto critic_loss =
-        (q1 - target).pow(2).sum(-1).mean() + (q2 - target).pow(2).sum(-1).mean();
+    const torch::Tensor next_q =
+        variant_.critics == 1
+            ? critic_targets_[0]->forward({next_observation, next_action})
+            : twin_min_target(critic_targets_[0]->forward({next_observation, next_action}),
+                              critic_targets_[1]->forward({next_observation, next_action}),
+                              weights_tensor_);
+    return batch.reward + config_.discount * (1.0 - batch.terminated) * next_q;
+  }
+
+  std::pair<double, double> gradient_step() {
+    const ReplayBatch batch =
+        buffer_.sample(static_cast<std::size_t>(config_.batch_size), replay_rng_);
+    const auto observation = normaliser_.normalise(batch.observation);
+    const auto next_observation = normaliser_.normalise(batch.next_observation);
+    const torch::Tensor target = bellman_target(batch, next_observation);
+
+    torch::Tensor critic_loss;
+    for (std::size_t k = 0; k < variant_.critics; ++k) {
+      const auto q = critics_[k]->forward({observation, batch.action});
+      const auto loss = (q - target).pow(2).sum(-1).mean();
+      critic_loss = k == 0 ? loss : critic_loss + loss;
+    }
     critic_parameters_.zero_grad();
     critic_loss.backward();
     critic_optimizer_->step();
@@ -222,31 +294,35 @@ class Td3Agent final : public Agent {
 
     // Delayed policy updates (Fujimoto et al. 2018, Section 5.2): actor and targets every
     // policy_delay critic updates; the actor maximises the first critic.
-    if (critic_updates_ % static_cast<std::uint64_t>(config_.policy_delay) != 0)
-      return {critic_loss.item<double>(), last_actor_loss_};
+    const auto delay =
+        variant_.delayed_and_smoothed ? static_cast<std::uint64_t>(config_.policy_delay) : 1u;
+    if (critic_updates_ % delay != 0) return {critic_loss.item<double>(), last_actor_loss_};
     const auto action = torch::tanh(actor_->forward(observation));
     const auto actor_loss =
-        -scalarise(critic1_->forward({observation, action}), weights_tensor_).mean();
+        -scalarise(critics_[0]->forward({observation, action}), weights_tensor_).mean();
     actor_parameters_.zero_grad();
     actor_loss.backward();
     actor_optimizer_->step();
     soft_update(target_parameters_.groups(0, 0), actor_parameters_.data(), config_.soft_update);
-    soft_update(target_parameters_.groups(1, 2), critic_parameters_.data(), config_.soft_update);
+    soft_update(target_parameters_.groups(1, variant_.critics), critic_parameters_.data(),
+                config_.soft_update);
     last_actor_loss_ = actor_loss.item<double>();
     return {critic_loss.item<double>(), last_actor_loss_};
   }
 
+  Variant variant_;
   AgentConfig config_;
   std::size_t observation_size_, action_size_, reward_size_;
   std::vector<double> weights_;
   torch::Tensor weights_tensor_;
   ObservationNormaliser normaliser_;
   ReplayBuffer buffer_;
-  Rng replay_rng_, action_rng_, target_noise_rng_;
+  Rng replay_rng_, action_rng_;
+  std::optional<Rng> target_noise_rng_;  // TD3's target policy smoothing
+  std::optional<OuNoise> ou_noise_;      // DDPG's exploration
   Mlp actor_{nullptr}, actor_target_{nullptr};
-  VectorCritic critic1_{nullptr}, critic2_{nullptr}, critic1_target_{nullptr},
-      critic2_target_{nullptr};
-  // Targets: actor, critic 1, critic 2 (the critics' tensor holds critic 1 then critic 2).
+  std::vector<VectorCritic> critics_, critic_targets_;
+  // Targets: actor, then the critics (the critics' tensor holds critic 1 then critic 2).
   FlatParameters actor_parameters_, critic_parameters_, target_parameters_;
   std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_;
   std::uint64_t gradient_steps_ = 0;
@@ -273,7 +349,14 @@ torch::Tensor twin_min_target(const torch::Tensor& q1, const torch::Tensor& q2,
 
 std::unique_ptr<Agent> make_td3_agent(const AgentConfig& config, std::size_t observation_size,
                                       std::size_t action_size, std::size_t reward_size) {
-  return std::make_unique<Td3Agent>(config, observation_size, action_size, reward_size);
+  return std::make_unique<DeterministicActorCritic>(kTd3, config, observation_size, action_size,
+                                                    reward_size);
+}
+
+std::unique_ptr<Agent> make_ddpg_agent(const AgentConfig& config, std::size_t observation_size,
+                                       std::size_t action_size, std::size_t reward_size) {
+  return std::make_unique<DeterministicActorCritic>(kDdpg, config, observation_size, action_size,
+                                                    reward_size);
 }
 
 }  // namespace ssmc::drl

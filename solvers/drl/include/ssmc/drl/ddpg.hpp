@@ -11,6 +11,8 @@
 // Actor: observation -> tanh(Mlp) in [-1, 1]^n, last layer initialised in +-3e-3 (Lillicrap et
 // al.). Exploration: clip(mu(s) + x_OU, -1, 1) with the noise reset at every episode start; the
 // first warmup_steps training actions are uniform on [-1, 1]^n (as SpinningUp's start_steps).
+//
+// Implemented in td3.cpp as TD3 with one critic, no policy delay and no target smoothing.
 #include <cstddef>
 #include <memory>
 
