@@ -17,6 +17,10 @@ option(SSMC_WITH_MPI "Build MPI support for distributed sweeps" ON)
 # LibTorch's headers take about 20 s to parse per translation unit, more than half of a deep-RL
 # file's compile time; the deep-RL library and its tests precompile them once per target.
 option(SSMC_PRECOMPILE_TORCH "Precompile LibTorch's headers for the deep-RL targets" ON)
+# Unity batches of the deep-RL sources: each batch parses LibTorch's headers and instantiates its
+# templates once for several files (README, "Build options"). A change to one file rebuilds its batch.
+option(SSMC_UNITY_TORCH "Compile the deep-RL library and tests in unity batches" ON)
+set(SSMC_UNITY_TORCH_BATCH 8 CACHE STRING "Source files per unity batch of the deep-RL targets")
 
 # Warnings are a private build setting, never a usage requirement.
 add_library(ssmc_warnings INTERFACE)

@@ -1,9 +1,14 @@
 # One Catch2 executable per area, each registered with CTest test by test (catch_discover_tests).
 # Labels: "slow" marks learning checks and long runs; CI runs them too.
+
+# Catch's implementation and main, compiled once for every area.
+add_library(ssmc_catch_main STATIC catch_main.cpp)
+target_link_libraries(ssmc_catch_main PUBLIC Catch2::Catch2 PRIVATE ssmc_warnings)
+
 function(ssmc_add_test_executable name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} Catch2::Catch2 ssmc_warnings)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} ssmc_catch_main ssmc_warnings)
   target_compile_definitions(${name} PRIVATE
     SSMC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     SSMC_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data")
@@ -20,7 +25,9 @@ function(ssmc_add_test_executable name)
   endforeach()
   if(has_slow)
     catch_discover_tests(${name} TEST_SPEC "~[slow]" PROPERTIES LABELS "${name}")
-    catch_discover_tests(${name} TEST_SPEC "[slow]" PROPERTIES LABELS "${name}_slow")
+    # COST: with no timings of an earlier run (a fresh CI machine) CTest starts the costliest tests
+    # first, so a minutes-long learning check does not start last and run alone on one core.
+    catch_discover_tests(${name} TEST_SPEC "[slow]" PROPERTIES LABELS "${name}_slow" COST 1000)
   else()
     catch_discover_tests(${name} PROPERTIES LABELS "${name}")
   endif()
@@ -35,7 +42,7 @@ endforeach()
 # The ssmc program end to end (files written, bad input refused with exit code 2).
 if(TARGET ssmc)
   add_test(NAME cli.ssmc_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:ssmc>)
-  set_tests_properties(cli.ssmc_end_to_end PROPERTIES LABELS "cli")
+  set_tests_properties(cli.ssmc_end_to_end PROPERTIES LABELS "cli" COST 500)
 endif()
 
 # libFuzzer targets of the readers (clang++ only; the `fuzz` preset, docs/reliability.md).

@@ -7,4 +7,8 @@ if(TARGET ssmc::drl)
     # every file this way, before Catch, so Catch's CHECK is the one defined (glog has one too).
     target_precompile_headers(ssmc_drl_tests PRIVATE <torch/torch.h>)
   endif()
+  if(SSMC_UNITY_TORCH)
+    set_target_properties(ssmc_drl_tests PROPERTIES
+      UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${SSMC_UNITY_TORCH_BATCH})
+  endif()
 endif()

@@ -16,14 +16,14 @@ using namespace ssmc::experiments::testing;
 
 namespace {
 
-// Small budgets: 30 episodes of 40 slots, updates from step 200.
+// Small budgets: 15 episodes of 40 slots, updates from step 200 (the test runs the sweep twice).
 const std::string drl_study = R"(
 name = "drl-cells"
 description = "drl cell kind test"
 seeds = [1, 2]
 [budget]
-episodes = 30
-evaluation_every = 10
+episodes = 15
+evaluation_every = 5
 evaluation_episodes = 1
 [[solver]]
 kind = "drl"
@@ -39,7 +39,7 @@ agent = { warmup_steps = 200 }
 kind = "drl"
 name = "ppo"
 [solver.options]
-agent = { rollout_steps = 400, ppo_epochs = 2 }
+agent = { rollout_steps = 200, ppo_epochs = 2 }
 [[solver]]
 kind = "drl"
 name = "sac"
@@ -68,13 +68,13 @@ TEST_CASE("drl cells store curves, evaluations, a front and the played trajector
   REQUIRE(summary.failed == 0);
 
   detail::Connection db(dir / "two.db", SQLITE_OPEN_READONLY);
-  // 30 training episodes per run; evaluations after episodes 10, 20 and 30.
-  CHECK(count(db, "SELECT COUNT(*) FROM curves WHERE curve = 'training_return'") == 8 * 30);
+  // 15 training episodes per run; evaluations after episodes 5, 10 and 15.
+  CHECK(count(db, "SELECT COUNT(*) FROM curves WHERE curve = 'training_return'") == 8 * 15);
   CHECK(count(db, "SELECT COUNT(*) FROM curves WHERE curve = 'evaluation_return'") == 8 * 3);
   CHECK(count(db, "SELECT COUNT(*) FROM evaluations") == 8 * 3);
-  CHECK(count(db, "SELECT COUNT(*) FROM evaluations WHERE episode = 30 AND step = 1200") == 8);
+  CHECK(count(db, "SELECT COUNT(*) FROM evaluations WHERE episode = 15 AND step = 600") == 8);
   CHECK(count(db, "SELECT COUNT(*) FROM trajectories") == 8);
-  CHECK(count(db, "SELECT COUNT(*) FROM metrics WHERE name = 'train_steps' AND value = 1200") == 8);
+  CHECK(count(db, "SELECT COUNT(*) FROM metrics WHERE name = 'train_steps' AND value = 600") == 8);
   CHECK(count(db, "SELECT COUNT(*) FROM metrics WHERE name = 'slots' AND value = 40") == 8);
   // A fixed-weight agent gives one point at its weight; the weight-conditioned one a front over
   // tau_1 = 0, 0.1, ..., 1 and its own 0.25.

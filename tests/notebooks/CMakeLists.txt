@@ -12,7 +12,7 @@ if(TARGET ssmc)
     set_tests_properties(notebooks.${case} PROPERTIES LABELS "notebooks;slow" TIMEOUT 3000)
   endforeach()
   # One database from the quick sweeps, shared by the tests that read it.
-  set_tests_properties(notebooks.quick_database PROPERTIES FIXTURES_SETUP ssmc_quick_db)
+  set_tests_properties(notebooks.quick_database PROPERTIES FIXTURES_SETUP ssmc_quick_db COST 1000)
   set_tests_properties(notebooks.every_notebook notebooks.hypervolume_matches_report
                        PROPERTIES FIXTURES_REQUIRED ssmc_quick_db)
 endif()
