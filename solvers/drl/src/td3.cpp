@@ -179,7 +179,9 @@ class DeterministicActorCritic final : public Agent {
     m["gradient_steps"] = gradient_steps_;
     m["last_env_step"] = last_env_step_;
     m["episode_step"] = episode_step_;
-    if (variant_.delayed_and_smoothed) m["critic_updates"] = critic_updates_;
+    // Every gradient step updates the critics once; TD3's checkpoints have always named the count
+    // of critic updates too.
+    if (variant_.delayed_and_smoothed) m["critic_updates"] = gradient_steps_;
     if (ou_noise_) {
       m["ou_seed"] = ou_noise_->seed();
       m["ou_steps"] = ou_noise_->steps();
@@ -230,9 +232,6 @@ class DeterministicActorCritic final : public Agent {
     gradient_steps_ = m.at("gradient_steps").get<std::uint64_t>();
     last_env_step_ = m.at("last_env_step").get<std::uint64_t>();
     episode_step_ = m.at("episode_step").get<std::size_t>();
-    // Without delayed updates every gradient step updates the critics once.
-    critic_updates_ = variant_.delayed_and_smoothed ? m.at("critic_updates").get<std::uint64_t>()
-                                                    : gradient_steps_;
     if (ou_noise_)
       ou_noise_->restore(m.at("ou_seed").get<std::uint64_t>(),
                          m.at("ou_steps").get<std::uint64_t>());
@@ -290,14 +289,13 @@ class DeterministicActorCritic final : public Agent {
     critic_parameters_.zero_grad();
     critic_loss.backward();
     critic_optimizer_->step();
-    ++critic_updates_;
     ++gradient_steps_;
 
     // Delayed policy updates (Fujimoto et al. 2018, Section 5.2): actor and targets every
     // policy_delay critic updates; the actor maximises the first critic.
     const auto delay =
         variant_.delayed_and_smoothed ? static_cast<std::uint64_t>(config_.policy_delay) : 1u;
-    if (critic_updates_ % delay != 0) return {critic_loss.item<double>(), last_actor_loss_};
+    if (gradient_steps_ % delay != 0) return {critic_loss.item<double>(), last_actor_loss_};
     const auto action = torch::tanh(actor_->forward(observation));
     const auto actor_loss =
         -scalarise(critics_[0]->forward({observation, action}), weights_tensor_).mean();
@@ -326,8 +324,7 @@ class DeterministicActorCritic final : public Agent {
   // Targets: actor, then the critics (the critics' tensor holds critic 1 then critic 2).
   FlatParameters actor_parameters_, critic_parameters_, target_parameters_;
   std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_;
-  std::uint64_t gradient_steps_ = 0;
-  std::uint64_t critic_updates_ = 0;
+  std::uint64_t gradient_steps_ = 0;  // = critic updates
   double last_actor_loss_ = std::numeric_limits<double>::quiet_NaN();
   std::uint64_t last_env_step_ = 0;
   std::size_t episode_step_ = 0;
