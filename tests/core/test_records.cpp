@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "ssmc/atomic_file.hpp"
 #include "ssmc/env/ssmc_env.hpp"
 #include "ssmc/policies.hpp"
 #include "ssmc/problem/problem.hpp"
@@ -112,9 +113,7 @@ std::vector<std::string> lines_of(const std::string& text) {
 // Two record lines agree when their keys are equal and every number is equal or within 1e-12
 // relative: exact on the machine that wrote the record; another CPU's libm may round a
 // transcendental function differently in the last bit (glibc picks its variants by CPU).
-bool same_numbers(const std::string& want, const std::string& got, bool& exact) {
-  exact = want == got;
-  if (exact) return true;
+bool same_numbers(const std::string& want, const std::string& got) {
   std::istringstream a(want), b(got);
   std::string ka, kb;
   a >> ka;
@@ -138,7 +137,7 @@ TEST_CASE("The model's numbers equal the records written before the last refacto
   const std::string path = std::string(SSMC_TEST_DATA_DIR) + "/records/model.txt";
   const std::string now = model_record();
   if (const char* write = std::getenv("SSMC_WRITE_RECORDS"); write && std::string(write) == "1") {
-    std::ofstream(path) << now;
+    ssmc::write_file_atomically(path, now);
     WARN("wrote " << path);
     return;
   }
@@ -151,9 +150,9 @@ TEST_CASE("The model's numbers equal the records written before the last refacto
   CHECK(got.size() == want.size());
   std::size_t differing = 0, inexact = 0;
   for (std::size_t i = 0; i < std::min(want.size(), got.size()); ++i) {
-    bool exact = false;
-    if (same_numbers(want[i], got[i], exact)) {
-      inexact += exact ? 0 : 1;
+    if (want[i] == got[i]) continue;
+    if (same_numbers(want[i], got[i])) {
+      ++inexact;
       continue;
     }
     if (++differing <= 3) {
