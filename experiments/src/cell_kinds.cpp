@@ -101,7 +101,8 @@ std::vector<CellKind> make_registry() {
       {"relative_tolerance", T::real, "relative tolerance of a local solve"},
       {"feasibility_tolerance", T::real, "largest constraint violation counted as feasible"},
       {"warm_start", T::boolean, "start from the setup's warm start (ssmc solve's)"},
-      {"mode", T::text, "clairvoyant or planned"}};
+      {"mode", T::text, "clairvoyant or planned"},
+      {"hessian", T::text, "Ipopt: exact (the problem's Lagrangian Hessian) or limited-memory"}};
   const std::string offline_description =
       "offline solver of the SSMCMOP of (scenario, seed), clairvoyant or planned, its "
       "trajectories played on the realised episode";

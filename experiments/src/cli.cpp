@@ -77,7 +77,7 @@ void run_sweep_command(const SweepArguments& a) {
 }
 
 struct SolveArguments {
-  std::string solver, scenario, out, mode = "clairvoyant";
+  std::string solver, scenario, out, mode = "clairvoyant", hessian = "exact";
   std::uint64_t seed = 1;
   std::size_t points = 11, budget = 20000, population = 100;
   int max_iterations = 3000;
@@ -90,7 +90,8 @@ void run_solve_command(const SolveArguments& a) {
                                   {"points", a.points},
                                   {"budget_evaluations", a.budget},
                                   {"population", a.population},
-                                  {"max_evaluations_per_point", a.max_iterations}};
+                                  {"max_evaluations_per_point", a.max_iterations},
+                                  {"hessian", a.hessian}};
   const Cell cell = make_cell("solve", load_scenario_or_default(a.scenario), "offline", a.solver,
                               options, a.seed);
   const CellResult result = run_cell(cell);
@@ -191,6 +192,10 @@ void add_cli(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--max-iterations", solve->max_iterations,
                     "per point of a sweep: Ipopt max_iter, NLopt maxeval")
+        ->capture_default_str();
+    cmd->add_option("--hessian", solve->hessian,
+                    "Ipopt: exact (the SSMCMOP's Lagrangian Hessian) or limited-memory (L-BFGS)")
+        ->check(CLI::IsMember({"exact", "limited-memory"}))
         ->capture_default_str();
     cmd->add_option("--out", solve->out, "output folder for front.csv")->required();
     cmd->callback([solve] { run_solve_command(*solve); });

@@ -59,19 +59,29 @@ std::vector<std::string> offline_solver_names() {
   return solvers::solver_names();
 }
 
-solvers::OfflineMode offline_mode(const Cell& cell) {
-  std::string mode = "clairvoyant";
-  read_option(cell, "mode", mode);
+// A text option read into its enum by `parse`, whose error is prefixed with the cell.
+template <class Parse>
+auto choice_option(const Cell& cell, const char* key, std::string text, Parse parse) {
+  read_option(cell, key, text);
   try {
-    return solvers::parse_offline_mode(mode);
+    return parse(text);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(
         fmt::format("{}: solver '{}': option {}", cell.experiment, cell.solver, e.what()));
   }
 }
 
+solvers::OfflineMode offline_mode(const Cell& cell) {
+  return choice_option(cell, "mode", "clairvoyant", solvers::parse_offline_mode);
+}
+
+solvers::HessianChoice hessian_choice(const Cell& cell) {
+  return choice_option(cell, "hessian", "exact", solvers::parse_hessian_choice);
+}
+
 void check_offline_cell(const Cell& cell) {
   offline_mode(cell);
+  hessian_choice(cell);
 }
 
 CellResult run_offline_cell(const Cell& cell) {
@@ -85,6 +95,7 @@ CellResult run_offline_cell(const Cell& cell) {
   read_option(cell, "max_evaluations_per_point", options.max_evaluations_per_point);
   read_option(cell, "relative_tolerance", options.relative_tolerance);
   read_option(cell, "feasibility_tolerance", options.feasibility_tolerance);
+  options.hessian = hessian_choice(cell);
   options.seed = cell.seed;
   bool warm_start = true;
   read_option(cell, "warm_start", warm_start);

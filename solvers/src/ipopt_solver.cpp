@@ -23,11 +23,17 @@ using Ipopt::Number;
 // rethrows the kept exception once Ipopt has returned.
 class Adapter final : public Ipopt::TNLP {
  public:
-  Adapter(const ScalarisedProblem& problem, std::span<const double> x0)
-      : problem_(problem), start_(x0.begin(), x0.end()), best_(start_) {}
+  Adapter(const ScalarisedProblem& problem, std::span<const double> x0, bool exact_hessian,
+          const Multipliers* dual_start)
+      : problem_(problem),
+        start_(x0.begin(), x0.end()),
+        best_(start_),
+        exact_(exact_hessian),
+        dual_start_(dual_start) {}
 
   std::exception_ptr error() const { return error_; }
   const std::vector<double>& final_x() const { return best_; }
+  const Multipliers& final_multipliers() const { return multipliers_; }
   int iterations() const { return iterations_; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
@@ -35,7 +41,8 @@ class Adapter final : public Ipopt::TNLP {
     n = static_cast<Index>(problem_.dimension());
     m = static_cast<Index>(problem_.constraint_count());
     nnz_jac_g = static_cast<Index>(problem_.constraint_jacobian_pattern().size());
-    nnz_h_lag = 0;  // limited-memory Hessian: no exact Hessian is ever asked for
+    // Without an exact Hessian Ipopt runs limited-memory and never calls eval_h.
+    nnz_h_lag = exact_ ? static_cast<Index>(problem_.hessian_pattern().size()) : 0;
     index_style = C_STYLE;
     return true;
   }
@@ -54,11 +61,17 @@ class Adapter final : public Ipopt::TNLP {
     return true;
   }
 
-  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
-                          bool init_lambda, Number*) override {
-    if (!init_x || init_z || init_lambda) return false;
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_l, Number* z_u,
+                          Index, bool init_lambda, Number* lambda) override {
+    if (!init_x || ((init_z || init_lambda) && dual_start_ == nullptr)) return false;
     std::copy(start_.begin(), start_.end(), x);
     (void)n;
+    if (init_z) {
+      std::copy(dual_start_->lower.begin(), dual_start_->lower.end(), z_l);
+      std::copy(dual_start_->upper.begin(), dual_start_->upper.end(), z_u);
+    }
+    if (init_lambda)
+      std::copy(dual_start_->constraints.begin(), dual_start_->constraints.end(), lambda);
     return true;
   }
 
@@ -82,16 +95,20 @@ class Adapter final : public Ipopt::TNLP {
     // The problem's structural nonzeros (a dense pattern when it declares none): MUMPS factors
     // a KKT matrix with only those, 2.3 % of the dense entries for the SSMCMOP.
     const problem::JacobianPattern& pattern = problem_.constraint_jacobian_pattern();
-    if (values == nullptr) {
-      for (std::size_t k = 0; k < pattern.size(); ++k) {
-        i_row[k] = static_cast<Index>(pattern.rows[k]);
-        j_col[k] = static_cast<Index>(pattern.cols[k]);
-      }
-      return true;
-    }
+    if (values == nullptr) return write_pattern(pattern, i_row, j_col);
     (void)m;
     return guarded([&] {
       problem_.constraint_jacobian_values(view(n, x), std::span<double>(values, pattern.size()));
+    });
+  }
+
+  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index m, const Number* lambda,
+              bool, Index, Index* i_row, Index* j_col, Number* values) override {
+    if (values == nullptr) return write_pattern(problem_.hessian_pattern(), i_row, j_col);
+    return guarded([&] {
+      const std::vector<double> h = problem_.lagrangian_hessian(
+          view(n, x), obj_factor, std::span<const double>(lambda, static_cast<std::size_t>(m)));
+      std::copy(h.begin(), h.end(), values);
     });
   }
 
@@ -102,13 +119,27 @@ class Adapter final : public Ipopt::TNLP {
     return !error_;
   }
 
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
-                         const Number*, Index, const Number*, const Number*, Number,
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_l,
+                         const Number* z_u, Index m, const Number*, const Number* lambda, Number,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     if (x != nullptr) best_.assign(x, x + n);
+    if (z_l != nullptr && z_u != nullptr && lambda != nullptr) {
+      multipliers_.lower.assign(z_l, z_l + n);
+      multipliers_.upper.assign(z_u, z_u + n);
+      multipliers_.constraints.assign(lambda, lambda + m);
+    }
   }
 
  private:
+  // Ipopt's first call of eval_jac_g / eval_h asks for the structure only.
+  static bool write_pattern(const problem::JacobianPattern& pattern, Index* i_row, Index* j_col) {
+    for (std::size_t k = 0; k < pattern.size(); ++k) {
+      i_row[k] = static_cast<Index>(pattern.rows[k]);
+      j_col[k] = static_cast<Index>(pattern.cols[k]);
+    }
+    return true;
+  }
+
   static std::span<const double> view(Index n, const Number* x) {
     return {x, static_cast<std::size_t>(n)};
   }
@@ -130,7 +161,15 @@ class Adapter final : public Ipopt::TNLP {
   std::vector<double> best_;
   std::exception_ptr error_;
   int iterations_ = 0;
+  bool exact_;
+  const Multipliers* dual_start_;  // nullptr: a primal start only
+  Multipliers multipliers_;
 };
+
+// Warm starts along a sweep (docs/solvers.md, "Ipopt settings"): the initial barrier parameter
+// and the push off the bounds, in Ipopt's units.
+constexpr double kWarmStartBarrier = 1e-4;
+constexpr double kWarmStartPush = 1e-6;
 
 std::string status_name(Ipopt::ApplicationReturnStatus status) {
   switch (status) {
@@ -186,7 +225,26 @@ LocalSolution solve_with_ipopt(const ScalarisedProblem& problem, std::span<const
   auto options = app->Options();
   options->SetIntegerValue("print_level", 0);
   options->SetStringValue("sb", "yes");  // no banner
-  options->SetStringValue("hessian_approximation", "limited-memory");
+  const bool exact_hessian = settings.hessian == HessianChoice::exact && problem.has_hessian();
+  options->SetStringValue("hessian_approximation", exact_hessian ? "exact" : "limited-memory");
+  // The monotone barrier update (Ipopt's default). The adaptive one (Nocedal, Wächter, Waltz
+  // 2009) took half the iterations on most SSMCMOP fronts but failed to converge on 4 of 11
+  // points of seed 4 (docs/solvers.md).
+  const Multipliers& duals = settings.dual_start;
+  const bool warm = !duals.empty() && duals.lower.size() == problem.dimension() &&
+                    duals.upper.size() == problem.dimension() &&
+                    duals.constraints.size() == problem.constraint_count();
+  if (warm) {
+    // A neighbour's primal-dual point is close to this solve's: start the barrier parameter
+    // small and keep the start near its bounds instead of pushing it 1 % into the interior.
+    options->SetStringValue("warm_start_init_point", "yes");
+    options->SetNumericValue("mu_init", kWarmStartBarrier);
+    options->SetNumericValue("warm_start_bound_push", kWarmStartPush);
+    options->SetNumericValue("warm_start_bound_frac", kWarmStartPush);
+    options->SetNumericValue("warm_start_slack_bound_push", kWarmStartPush);
+    options->SetNumericValue("warm_start_slack_bound_frac", kWarmStartPush);
+    options->SetNumericValue("warm_start_mult_bound_push", kWarmStartPush);
+  }
   options->SetStringValue("linear_solver", "mumps");
   options->SetIntegerValue("max_iter", settings.max_evaluations);
   options->SetNumericValue("tol", settings.relative_tolerance);
@@ -194,7 +252,8 @@ LocalSolution solve_with_ipopt(const ScalarisedProblem& problem, std::span<const
   if (app->Initialize() != Ipopt::Solve_Succeeded)
     throw std::runtime_error("ipopt: IpoptApplication::Initialize failed");
 
-  Ipopt::SmartPtr<Adapter> adapter = new Adapter(problem, x0);
+  Ipopt::SmartPtr<Adapter> adapter =
+      new Adapter(problem, x0, exact_hessian, warm ? &duals : nullptr);
   const long evaluations_before = problem.evaluations();
   const auto start = std::chrono::steady_clock::now();
   const Ipopt::ApplicationReturnStatus status =
@@ -211,6 +270,7 @@ LocalSolution solve_with_ipopt(const ScalarisedProblem& problem, std::span<const
   solution.iterations = adapter->iterations();
   solution.evaluations = problem.evaluations() - evaluations_before;
   solution.objective = problem.objective(solution.x);
+  solution.multipliers = adapter->final_multipliers();
   return solution;
 }
 

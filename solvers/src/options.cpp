@@ -6,6 +6,17 @@
 
 namespace ssmc::solvers {
 
+HessianChoice parse_hessian_choice(std::string_view text) {
+  if (text == "exact") return HessianChoice::exact;
+  if (text == "limited-memory") return HessianChoice::limited_memory;
+  throw std::invalid_argument("hessian '" + std::string(text) +
+                              "' is unknown; the choices are exact, limited-memory");
+}
+
+std::string_view hessian_choice_name(HessianChoice choice) {
+  return choice == HessianChoice::exact ? "exact" : "limited-memory";
+}
+
 void SolverOptions::validate() const {
   std::string errors;
   auto rule = [&](bool ok, const std::string& text) {

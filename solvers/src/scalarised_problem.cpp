@@ -123,3 +123,18 @@ void ScalarisedProblem::constraint_jacobian_values(std::span<const double> x,
 }
 
 }  // namespace ssmc::solvers
+
+namespace ssmc::solvers {
+
+std::vector<double> ScalarisedProblem::lagrangian_hessian(
+    std::span<const double> x, double objective_factor, std::span<const double> multipliers) const {
+  std::vector<double> objective_weights(weights_.size());
+  for (std::size_t i = 0; i < weights_.size(); ++i)
+    objective_weights[i] = objective_factor * weights_[i] / scales_[i];
+  const std::size_t m = problem_.inequality_count();
+  for (std::size_t k = 0; k < capped_.size(); ++k)
+    objective_weights[capped_[k]] += multipliers[m + k] / scales_[capped_[k]];
+  return problem_.lagrangian_hessian(x, objective_weights, multipliers.first(m));
+}
+
+}  // namespace ssmc::solvers

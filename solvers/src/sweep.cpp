@@ -1,5 +1,6 @@
 #include "ssmc/solvers/sweep.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -35,6 +36,7 @@ LocalSolverSettings settings_of(const SolverOptions& options) {
   LocalSolverSettings settings;
   settings.max_evaluations = options.max_evaluations_per_point;
   settings.relative_tolerance = options.relative_tolerance;
+  settings.hessian = options.hessian;
   // The solver aims a hundred times tighter than the check we apply afterwards.
   settings.constraint_tolerance = 0.01 * options.feasibility_tolerance;
   return settings;
@@ -47,11 +49,15 @@ std::string label(const char* name, double value) {
 }
 
 // Solves one scalarisation, checks the result with our own code and appends it.
+// `duals`: the multipliers of the previous solve of the sweep (empty: a primal start), replaced
+// by this solve's when it converged to a feasible point.
 const SolvedPoint& solve_point(const problem::Problem& problem, const LocalSolver& solver,
                                ScalarisedProblem scalarised, std::span<const double> x0,
                                const SolverOptions& options, std::string point_label, double weight,
-                               SolverResult& result) {
-  const LocalSolution solution = solver(scalarised, x0, settings_of(options));
+                               SolverResult& result, Multipliers& duals) {
+  LocalSolverSettings settings = settings_of(options);
+  settings.dual_start = std::move(duals);
+  LocalSolution solution = solver(scalarised, x0, settings);
   const problem::Evaluation value = problem.evaluate(solution.x);
   SolvedPoint point;
   point.label = std::move(point_label);
@@ -61,6 +67,8 @@ const SolvedPoint& solve_point(const problem::Problem& problem, const LocalSolve
   point.constraint_violation = problem::constraint_violation(problem.bounds(), value, solution.x);
   point.feasible = point.constraint_violation <= options.feasibility_tolerance;
   point.stats = {solution.status, solution.iterations, solution.evaluations + 1, solution.seconds};
+  const bool good_neighbour = point.feasible && solution.converged;
+  duals = good_neighbour ? std::move(solution.multipliers) : std::move(settings.dual_start);
   result.evaluations += point.stats.evaluations;
   result.points.push_back(std::move(point));
   return result.points.back();
@@ -72,6 +80,12 @@ void check_objective_count(const problem::Problem& problem) {
                                 std::to_string(problem.objective_count()) +
                                 " objectives; the gradient sweeps handle one or two");
 }
+
+// The weight kept on the other objective where a scalarisation would drop it (a sweep's ends, the
+// epsilon method's anchors), so that the point found is Pareto optimal, not only weakly: with a
+// zero weight the other objective is whatever the solver stops at (at tau1 = 1 the energy of
+// one Ipopt run was 148 J, of another 150 J, for the same secrecy).
+constexpr double kAnchorSideWeight = 1e-3;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -108,17 +122,21 @@ SolverResult weighted_sum_sweep(const problem::Problem& problem, const LocalSolv
   std::vector<double> x = start_point(problem, options);
   const std::vector<double> scales = objective_scales(problem, x, options);
 
+  Multipliers duals;
   if (problem.objective_count() == 1) {
     solve_point(problem, solver, ScalarisedProblem(problem, {1.0}, scales), x, options, "single",
-                1.0, result);
+                1.0, result, duals);
     result.seconds = seconds_since(start);
     return result;
   }
   for (std::size_t k = 0; k < options.points; ++k) {
     const double tau = static_cast<double>(k) / static_cast<double>(options.points - 1);
-    const SolvedPoint& point =
-        solve_point(problem, solver, ScalarisedProblem(problem, {tau, 1.0 - tau}, scales), x,
-                    options, label("tau1", tau), tau, result);
+    const SolvedPoint& point = solve_point(
+        problem, solver,
+        ScalarisedProblem(
+            problem, {std::max(tau, kAnchorSideWeight), std::max(1.0 - tau, kAnchorSideWeight)},
+            scales),
+        x, options, label("tau1", tau), tau, result, duals);
     // An infeasible solution is a poor neighbour: the next solve starts where the last feasible
     // one ended.
     if (point.feasible) x = point.decision;
@@ -138,15 +156,15 @@ SolverResult epsilon_constraint_sweep(const problem::Problem& problem, const Loc
   std::vector<double> x = start_point(problem, options);
   const std::vector<double> scales = objective_scales(problem, x, options);
 
-  constexpr double kAnchorSideWeight = 1e-3;
+  Multipliers duals;
   constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
   const SolvedPoint low =
       solve_point(problem, solver, ScalarisedProblem(problem, {kAnchorSideWeight, 1.0}, scales), x,
-                  options, "anchor_f1", kNan, result);
+                  options, "anchor_f1", kNan, result, duals);
   const SolvedPoint high =
       solve_point(problem, solver, ScalarisedProblem(problem, {1.0, kAnchorSideWeight}, scales),
                   low.feasible ? std::span<const double>(low.decision) : std::span<const double>(x),
-                  options, "anchor_f0", kNan, result);
+                  options, "anchor_f0", kNan, result, duals);
   if (!low.feasible && !high.feasible) {
     result.seconds = seconds_since(start);
     return result;  // nothing to sweep between; the two infeasible anchors are reported as such
@@ -154,6 +172,7 @@ SolverResult epsilon_constraint_sweep(const problem::Problem& problem, const Loc
   const double eps_low = low.feasible ? low.objectives[1] : high.objectives[1];
   const double eps_high = high.feasible ? high.objectives[1] : low.objectives[1];
   x = low.feasible ? low.decision : high.decision;
+  duals = {};  // the last solve was the other anchor, and a cap adds a constraint
   // The caps lie strictly between the anchors' f2: a cap equal to an anchor's own f2 asks for
   // that anchor again, with the constraint active at a point the solver cannot move off (it ran
   // into max_iter there), while the anchors are already on the front.
@@ -163,7 +182,7 @@ SolverResult epsilon_constraint_sweep(const problem::Problem& problem, const Loc
     const std::vector<double> caps{std::numeric_limits<double>::infinity(), eps};
     const SolvedPoint& point =
         solve_point(problem, solver, ScalarisedProblem(problem, {1.0, 0.0}, scales, caps), x,
-                    options, label("eps", eps), eps, result);
+                    options, label("eps", eps), eps, result, duals);
     if (point.feasible) x = point.decision;
   }
   result.seconds = seconds_since(start);

@@ -138,3 +138,73 @@ TEST_CASE("problem: a pattern entry outside the Jacobian or listed twice is refu
                     Catch::Contains("entry (1, 0) is listed twice"));
   CHECK(ssmc::problem::dense_pattern(3, 2).size() == 6);
 }
+
+namespace {
+// Gradient of  w . f + l . g  from the exact Jacobians.
+Eigen::VectorXd lagrangian_gradient(const Problem& p, const std::vector<double>& x,
+                                    const Eigen::VectorXd& w, const Eigen::VectorXd& l) {
+  const auto e = p.evaluate_with_gradient(x);
+  return e.objective_jacobian.transpose() * w + e.inequality_jacobian.transpose() * l;
+}
+}  // namespace
+
+TEST_CASE("SSMCMOP: the Lagrangian Hessian equals differences of the exact gradient",
+          "[ssmcmop][hessian]") {
+  const Problem p(Ssmcmop(ssmc::default_scenario(), 6));
+  REQUIRE(p.has_hessian());
+  // The slot structure: a 4 x 4 lower triangle per slot and five couplings per later slot.
+  const auto& pattern = p.lagrangian_hessian_pattern();
+  CHECK(pattern.size() == 40 * 10 + 39 * 5);
+  ssmc::Rng rng(29);
+  const auto& b = p.bounds();
+  const auto n = static_cast<Eigen::Index>(p.dimension());
+  for (int trial = 0; trial < 3; ++trial) {
+    std::vector<double> x(p.dimension());
+    for (std::size_t i = 0; i < x.size(); ++i)
+      x[i] = rng.uniform(b.lower[i] + 1.0, b.upper[i] - 1.0);
+    Eigen::VectorXd w(2), l(static_cast<Eigen::Index>(p.inequality_count()));
+    for (Eigen::Index i = 0; i < w.size(); ++i) w(i) = rng.uniform(0.1, 1.0);
+    for (Eigen::Index i = 0; i < l.size(); ++i) l(i) = rng.uniform(0.0, 2.0);
+    const std::vector<double> values =
+        p.lagrangian_hessian(x, std::vector<double>(w.data(), w.data() + 2),
+                             std::vector<double>(l.data(), l.data() + l.size()));
+    Eigen::MatrixXd exact = Eigen::MatrixXd::Zero(n, n);
+    Eigen::MatrixXi listed = Eigen::MatrixXi::Zero(n, n);
+    for (std::size_t k = 0; k < pattern.size(); ++k) {
+      const auto r = static_cast<Eigen::Index>(pattern.rows[k]);
+      const auto c = static_cast<Eigen::Index>(pattern.cols[k]);
+      exact(r, c) = exact(c, r) = values[k];
+      listed(r, c) = listed(c, r) = 1;
+    }
+    Eigen::MatrixXd numeric(n, n);
+    std::vector<double> probe = x;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const auto ju = static_cast<std::size_t>(j);
+      const double h = 1e-5 * std::max(1.0, std::abs(x[ju]));
+      probe[ju] = x[ju] + h;
+      const Eigen::VectorXd plus = lagrangian_gradient(p, probe, w, l);
+      probe[ju] = x[ju] - h;
+      const Eigen::VectorXd minus = lagrangian_gradient(p, probe, w, l);
+      probe[ju] = x[ju];
+      numeric.col(j) = (plus - minus) / (2.0 * h);
+    }
+    for (Eigen::Index r = 0; r < n; ++r) {
+      const double scale = 1.0 + numeric.row(r).cwiseAbs().maxCoeff();
+      for (Eigen::Index c = 0; c < n; ++c) {
+        INFO("trial " << trial << " entry (" << r << ", " << c << ") listed " << listed(r, c)
+                      << ": exact " << exact(r, c) << ", differences " << numeric(r, c));
+        REQUIRE(std::abs(exact(r, c) - numeric(r, c)) < 1e-5 * scale);
+      }
+    }
+  }
+}
+
+TEST_CASE("problem: a Hessian pattern entry above the diagonal is refused", "[problem]") {
+  using ssmc::problem::check_hessian_pattern;
+  using ssmc::problem::HessianPattern;
+  CHECK_THROWS_WITH(check_hessian_pattern(HessianPattern{{0, 1}, {1, 0}}, 2, "p"),
+                    Catch::Contains("entry (0, 1) lies above the diagonal"));
+  CHECK_THROWS_WITH(check_hessian_pattern(HessianPattern{{2}, {0}}, 2, "p"),
+                    Catch::Contains("lies outside the 2 x 2 Hessian"));
+  CHECK_NOTHROW(check_hessian_pattern(HessianPattern{{0, 1, 1}, {0, 0, 1}}, 2, "p"));
+}

@@ -1,6 +1,7 @@
 #pragma once
 // Single-objective problems with known optima, written as generic problems with exact gradients.
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -54,6 +55,38 @@ struct Hs071 {
     out.inequality_jacobian.row(1) << 2.0 * x[0], 2.0 * x[1], 2.0 * x[2], 2.0 * x[3];
     out.inequality_jacobian.row(2) = -out.inequality_jacobian.row(1);
     return out;
+  }
+};
+
+// HS071 with the Hessian of its Lagrangian (the one in Ipopt's own C++ example, here for the
+// equality written as two inequalities), lower triangle row by row.
+struct Hs071WithHessian : Hs071 {
+  std::shared_ptr<int> hessian_calls = std::make_shared<int>(0);
+  std::string name() const { return "hs071_hessian"; }
+  problem::HessianPattern lagrangian_hessian_pattern() const {
+    problem::HessianPattern p;
+    for (std::size_t r = 0; r < 4; ++r)
+      for (std::size_t c = 0; c <= r; ++c) {
+        p.rows.push_back(r);
+        p.cols.push_back(c);
+      }
+    return p;
+  }
+  std::vector<double> lagrangian_hessian(std::span<const double> x, std::span<const double> w,
+                                         std::span<const double> l) const {
+    ++*hessian_calls;
+    const double sphere = 2.0 * (l[1] - l[2]);
+    // (0,0) (1,0) (1,1) (2,0) (2,1) (2,2) (3,0) (3,1) (3,2) (3,3)
+    return {w[0] * 2.0 * x[3] + sphere,
+            w[0] * x[3] - l[0] * x[2] * x[3],
+            sphere,
+            w[0] * x[3] - l[0] * x[1] * x[3],
+            -l[0] * x[0] * x[3],
+            sphere,
+            w[0] * (2.0 * x[0] + x[1] + x[2]) - l[0] * x[1] * x[2],
+            w[0] * x[0] - l[0] * x[0] * x[2],
+            w[0] * x[0] - l[0] * x[0] * x[1],
+            sphere};
   }
 };
 

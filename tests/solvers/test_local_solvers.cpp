@@ -62,6 +62,48 @@ TEST_CASE("Ipopt solves the NLopt tutorial and HS071", "[solvers][ipopt]") {
   CHECK(s.evaluations >= s.iterations);
 }
 
+TEST_CASE(
+    "Ipopt with HS071's exact Hessian: the same optimum, and a warm start from its own "
+    "primal-dual solution stays there",
+    "[solvers][ipopt]") {
+  const testing::Hs071WithHessian hs071;
+  const ScalarisedProblem exact = single(hs071);
+  REQUIRE(exact.has_hessian());
+  LocalSolverSettings quasi_newton;
+  quasi_newton.hessian = HessianChoice::limited_memory;
+  const LocalSolution lbfgs = solve_with_ipopt(exact, kHs071Start, quasi_newton);
+  CHECK(*hs071.hessian_calls == 0);
+  const LocalSolution newton = solve_with_ipopt(exact, kHs071Start, {});
+  INFO("exact: " << newton.status << " " << newton.iterations
+                 << " iterations; L-BFGS: " << lbfgs.status << " " << lbfgs.iterations);
+  CHECK(*hs071.hessian_calls >= newton.iterations);  // one Newton step per iteration at least
+  CHECK(newton.converged);
+  CHECK(newton.objective == Approx(17.0140173).epsilon(1e-7));
+  CHECK(newton.x[1] == Approx(4.7429994).epsilon(1e-5));
+  CHECK(lbfgs.objective == Approx(newton.objective).epsilon(1e-7));
+  REQUIRE(newton.multipliers.constraints.size() == 3);
+  REQUIRE(newton.multipliers.lower.size() == 4);
+
+  LocalSolverSettings warm;
+  warm.dual_start = newton.multipliers;
+  const LocalSolution again = solve_with_ipopt(exact, newton.x, warm);
+  INFO("warm: " << again.status << " " << again.iterations << " iterations");
+  CHECK(again.converged);
+  CHECK(again.objective == Approx(17.0140173).epsilon(1e-7));
+  CHECK(again.iterations < newton.iterations);
+  // Multipliers of the wrong size are not used (a primal start), not an error.
+  warm.dual_start.constraints.pop_back();
+  CHECK(solve_with_ipopt(exact, newton.x, warm).converged);
+}
+
+TEST_CASE("hessian choice: its names, and an unknown one refused by name", "[solvers]") {
+  CHECK(parse_hessian_choice("exact") == HessianChoice::exact);
+  CHECK(parse_hessian_choice("limited-memory") == HessianChoice::limited_memory);
+  CHECK(hessian_choice_name(HessianChoice::limited_memory) == "limited-memory");
+  CHECK_THROWS_WITH(parse_hessian_choice("bfgs"),
+                    "hessian 'bfgs' is unknown; the choices are exact, limited-memory");
+}
+
 TEST_CASE("NLopt SLSQP solves HS071", "[solvers][nlopt]") {
   const ScalarisedProblem hs071 = single(testing::Hs071{});
   const LocalSolution s = solve_with_nlopt(hs071, NloptAlgorithm::slsqp, kHs071Start, {});

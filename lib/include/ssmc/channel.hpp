@@ -7,6 +7,7 @@
 //        ς the amplitude of a Rician variable with factor K and E[ς²] = 1.
 #include <cmath>
 #include <complex>
+#include <type_traits>
 
 #include "ssmc/random.hpp"
 #include "ssmc/scenario.hpp"
@@ -75,15 +76,27 @@ T u2v_path_loss_db(const U2vChannelParameters& p, const T& distance_m, double sh
          T(shadowing_db);
 }
 
+// x^y with a double exponent for a double or a (possibly nested) Eigen AutoDiff scalar: the
+// derivative y x^(y-1) at every level, as Eigen's own pow does for one level (nested levels are
+// the SSMCMOP's second derivatives, where Eigen's pow would need pow of two AutoDiff scalars).
+template <class T>
+T pow_real_exponent(const T& x, double y) {
+  if constexpr (std::is_floating_point_v<T>) {
+    return std::pow(x, y);
+  } else {
+    return T(pow_real_exponent(x.value(), y),
+             x.derivatives() * (y * pow_real_exponent(x.value(), y - 1.0)));
+  }
+}
+
 // h_UV of Eq. 7: ς² 10^(-PL_UV/10), written as c · d^(-W_U) with c = ς² 10^(-(C_U+δ)/10) d_c^W_U
 // so that only pow(d, double) touches the (possibly AutoDiff) distance.
 template <class T>
 T u2v_power_gain(const U2vChannelParameters& p, const T& distance_m, const U2vDraw& draw) {
-  using std::pow;
   const double scale = draw.fading_power *
                        std::pow(10.0, -(p.path_loss_constant_db + draw.shadowing_db) / 10.0) *
                        std::pow(p.reference_distance_m, p.path_loss_exponent);
-  return T(scale) * pow(distance_m, -p.path_loss_exponent);
+  return T(scale) * pow_real_exponent(distance_m, -p.path_loss_exponent);
 }
 
 }  // namespace ssmc

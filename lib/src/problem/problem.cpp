@@ -32,9 +32,10 @@ JacobianPattern dense_pattern(std::size_t rows, std::size_t cols) {
   return pattern;
 }
 
-void check_pattern(const JacobianPattern& pattern, std::size_t rows, std::size_t cols,
-                   const std::string& problem_name) {
-  const std::string where = "problem '" + problem_name + "': inequality Jacobian pattern";
+namespace {
+
+void check_entries(const JacobianPattern& pattern, std::size_t rows, std::size_t cols,
+                   const std::string& where, const char* matrix) {
   if (pattern.rows.size() != pattern.cols.size())
     throw std::invalid_argument(where + " has " + std::to_string(pattern.rows.size()) +
                                 " rows but " + std::to_string(pattern.cols.size()) +
@@ -45,11 +46,30 @@ void check_pattern(const JacobianPattern& pattern, std::size_t rows, std::size_t
     if (i >= rows || j >= cols)
       throw std::invalid_argument(where + ": entry (" + std::to_string(i) + ", " +
                                   std::to_string(j) + ") lies outside the " + std::to_string(rows) +
-                                  " x " + std::to_string(cols) + " Jacobian");
+                                  " x " + std::to_string(cols) + " " + matrix);
     if (!seen.insert(i * cols + j).second)
       throw std::invalid_argument(where + ": entry (" + std::to_string(i) + ", " +
                                   std::to_string(j) + ") is listed twice");
   }
+}
+
+}  // namespace
+
+void check_pattern(const JacobianPattern& pattern, std::size_t rows, std::size_t cols,
+                   const std::string& problem_name) {
+  check_entries(pattern, rows, cols, "problem '" + problem_name + "': inequality Jacobian pattern",
+                "Jacobian");
+}
+
+void check_hessian_pattern(const HessianPattern& pattern, std::size_t dimension,
+                           const std::string& problem_name) {
+  const std::string where = "problem '" + problem_name + "': Lagrangian Hessian pattern";
+  check_entries(pattern, dimension, dimension, where, "Hessian");
+  for (std::size_t k = 0; k < pattern.size(); ++k)
+    if (pattern.cols[k] > pattern.rows[k])
+      throw std::invalid_argument(where + ": entry (" + std::to_string(pattern.rows[k]) + ", " +
+                                  std::to_string(pattern.cols[k]) +
+                                  ") lies above the diagonal; list the lower triangle only");
 }
 
 Eigen::MatrixXd finite_difference_jacobian(const Problem& problem, std::span<const double> x,

@@ -11,6 +11,9 @@
 //   * Jacobians are dense, row i holding d(objective_i)/dx (resp. d(g_i)/dx). A problem may also
 //     declare which entries of its inequality Jacobian can be nonzero (SparseJacobianProblem):
 //     solvers that take sparse Jacobians (Ipopt) then pass only those to their linear algebra.
+//   * a problem may also give the Hessian of its Lagrangian  sum_i w_i f_i + sum_j l_j g_j  for
+//     any weights w and multipliers l (HessianProblem), as the lower triangle of a sparse
+//     symmetric matrix; a Newton-type solver (Ipopt) then needs no quasi-Newton approximation.
 #include <Eigen/Core>
 #include <concepts>
 #include <cstddef>
@@ -49,6 +52,9 @@ struct JacobianPattern {
 // Every entry of a rows x cols matrix, row-major.
 JacobianPattern dense_pattern(std::size_t rows, std::size_t cols);
 
+// Structural nonzeros of the lower triangle (rows[k] >= cols[k]) of a symmetric n x n matrix.
+using HessianPattern = JacobianPattern;
+
 template <class P>
 concept MultiObjectiveProblem = requires(const P& p, std::span<const double> x) {
   { p.name() } -> std::convertible_to<std::string>;
@@ -70,9 +76,22 @@ concept SparseJacobianProblem = DifferentiableProblem<P> && requires(const P& p)
   { p.inequality_jacobian_pattern() } -> std::same_as<JacobianPattern>;
 };
 
+template <class P>
+concept HessianProblem = DifferentiableProblem<P> &&
+    requires(const P& p, std::span<const double> x, std::span<const double> weights,
+             std::span<const double> multipliers) {
+  { p.lagrangian_hessian_pattern() } -> std::same_as<HessianPattern>;
+  // Values in the order of lagrangian_hessian_pattern(); weights has objective_count() entries,
+  // multipliers inequality_count().
+  { p.lagrangian_hessian(x, weights, multipliers) } -> std::same_as<std::vector<double>>;
+};
+
 // Throws std::invalid_argument when an entry lies outside the rows x cols matrix or repeats.
 void check_pattern(const JacobianPattern& pattern, std::size_t rows, std::size_t cols,
                    const std::string& problem_name);
+// The same for a Hessian pattern, which must also lie in the lower triangle.
+void check_hessian_pattern(const HessianPattern& pattern, std::size_t dimension,
+                           const std::string& problem_name);
 
 // Largest violation of bounds and inequality constraints at x (0 when feasible). Solvers use this
 // to check every point they return with our own code, never trusting a library's feasibility flag.
@@ -95,6 +114,9 @@ class Problem {
   bool has_gradient() const { return self_->has_gradient(); }
   // The declared pattern of a SparseJacobianProblem, else every entry (dense_pattern).
   const JacobianPattern& inequality_jacobian_pattern() const { return self_->cached_pattern; }
+  bool has_hessian() const { return self_->has_hessian(); }
+  // The declared pattern of a HessianProblem (empty otherwise).
+  const HessianPattern& lagrangian_hessian_pattern() const { return self_->cached_hessian_pattern; }
 
   // Throws std::invalid_argument when x has the wrong size.
   Evaluation evaluate(std::span<const double> x) const {
@@ -105,6 +127,20 @@ class Problem {
   EvaluationWithGradient evaluate_with_gradient(std::span<const double> x) const {
     check_size(x);
     return self_->evaluate_with_gradient(x);
+  }
+  // Throws std::logic_error when the wrapped problem has no Hessian, std::invalid_argument when
+  // a span has the wrong size.
+  std::vector<double> lagrangian_hessian(std::span<const double> x,
+                                         std::span<const double> objective_weights,
+                                         std::span<const double> multipliers) const {
+    check_size(x);
+    if (objective_weights.size() != objective_count() || multipliers.size() != inequality_count())
+      throw std::invalid_argument("problem '" + name() + "': Lagrangian Hessian takes " +
+                                  std::to_string(objective_count()) + " objective weights and " +
+                                  std::to_string(inequality_count()) + " multipliers, got " +
+                                  std::to_string(objective_weights.size()) + " and " +
+                                  std::to_string(multipliers.size()));
+    return self_->lagrangian_hessian(x, objective_weights, multipliers);
   }
   double constraint_violation(std::span<const double> x) const {
     return problem::constraint_violation(bounds(), evaluate(x), x);
@@ -134,8 +170,13 @@ class Problem {
     virtual bool has_gradient() const = 0;
     virtual Evaluation evaluate(std::span<const double> x) const = 0;
     virtual EvaluationWithGradient evaluate_with_gradient(std::span<const double> x) const = 0;
+    virtual bool has_hessian() const = 0;
+    virtual std::vector<double> lagrangian_hessian(std::span<const double> x,
+                                                   std::span<const double> objective_weights,
+                                                   std::span<const double> multipliers) const = 0;
     Bounds cached_bounds;
     JacobianPattern cached_pattern;
+    HessianPattern cached_hessian_pattern;
   };
 
   template <class P>
@@ -149,6 +190,10 @@ class Problem {
       } else {
         this->cached_pattern = dense_pattern(problem.inequality_count(), problem.dimension());
       }
+      if constexpr (HessianProblem<P>) {
+        this->cached_hessian_pattern = problem.lagrangian_hessian_pattern();
+        check_hessian_pattern(this->cached_hessian_pattern, problem.dimension(), problem.name());
+      }
     }
     std::string name() const override { return problem.name(); }
     std::size_t dimension() const override { return problem.dimension(); }
@@ -161,6 +206,16 @@ class Problem {
         return problem.evaluate_with_gradient(x);
       } else {
         throw std::logic_error("problem '" + problem.name() + "' provides no gradient");
+      }
+    }
+    bool has_hessian() const override { return HessianProblem<P>; }
+    std::vector<double> lagrangian_hessian(std::span<const double> x,
+                                           std::span<const double> objective_weights,
+                                           std::span<const double> multipliers) const override {
+      if constexpr (HessianProblem<P>) {
+        return problem.lagrangian_hessian(x, objective_weights, multipliers);
+      } else {
+        throw std::logic_error("problem '" + problem.name() + "' provides no Hessian");
       }
     }
     P problem;

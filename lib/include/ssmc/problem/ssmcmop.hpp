@@ -17,7 +17,8 @@
 //   T A C6                (I_A,dBm - I_0,dBm) / 10 dB
 //   T E C7                (I_E,dBm - I_0,dBm) / 10 dB   (I_0 less the back-off, if any)
 // (I in dBm of the interference plus 1e-6 of the limit, so that a silent UAV keeps C6/C7 finite.)
-// The inequality Jacobian is sparse by slot (inequality_jacobian_pattern).
+// The inequality Jacobian is sparse by slot (inequality_jacobian_pattern), and so is the Hessian
+// of the Lagrangian (lagrangian_hessian_pattern).
 #include <cstdint>
 #include <span>
 #include <string>
@@ -54,6 +55,15 @@ class Ssmcmop {
   // slots t-1 and t, C5 on the UAV's powers, a C6/C7 row of slot t on the 4U variables of slot t
   // (for T = 40, U = A = E = 1: 597 of 25 760 entries).
   JacobianPattern inequality_jacobian_pattern() const;
+  // The Hessian of  w_0 (-f1) + w_1 f2 + sum_j l_j g_j  (objectives and g as above), exact:
+  // nested AutoDiff through the link budget of each slot, the analytic propulsion power and the
+  // quadratic motion constraints. Its pattern is the slot structure: the 4U variables of a slot
+  // together, and each UAV's x, y, z with those of the slot before (for T = 40, U = 1:
+  // 40 x 10 + 39 x 5 = 595 entries of the lower triangle).
+  HessianPattern lagrangian_hessian_pattern() const;
+  std::vector<double> lagrangian_hessian(std::span<const double> x,
+                                         std::span<const double> objective_weights,
+                                         std::span<const double> multipliers) const;
 
   double f1(std::span<const double> x) const { return -evaluate(x).objectives[0]; }
   double f2(std::span<const double> x) const { return evaluate(x).objectives[1]; }

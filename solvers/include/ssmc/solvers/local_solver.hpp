@@ -7,16 +7,36 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ssmc/solvers/scalarised_problem.hpp"
 
 namespace ssmc::solvers {
 
+// Second-order information for a Newton-type solver (Ipopt): the problem's exact Lagrangian
+// Hessian where it declares one (else limited-memory), or always the limited-memory (L-BFGS)
+// approximation.
+enum class HessianChoice { exact, limited_memory };
+// "exact" or "limited-memory"; anything else is refused naming the value and the choices.
+HessianChoice parse_hessian_choice(std::string_view text);
+std::string_view hessian_choice_name(HessianChoice choice);
+
+// The multipliers of a solution (Ipopt: bound multipliers z_L, z_U and constraint multipliers
+// lambda); empty when the solver does not report them.
+struct Multipliers {
+  std::vector<double> lower, upper, constraints;
+  bool empty() const { return lower.empty(); }
+};
+
 struct LocalSolverSettings {
   int max_evaluations = 3000;        // NLopt: maxeval; Ipopt: max_iter
   double relative_tolerance = 1e-8;  // NLopt: ftol_rel/xtol_rel; Ipopt: tol
   double constraint_tolerance = 1e-8;
+  HessianChoice hessian = HessianChoice::exact;  // Ipopt only
+  // Ipopt: a primal-dual warm start from a neighbouring solve (the previous point of a sweep).
+  // Used when its sizes match the problem (a constraint more or less: a primal start only).
+  Multipliers dual_start;
 };
 
 struct LocalSolution {
@@ -27,6 +47,7 @@ struct LocalSolution {
   int iterations = -1;
   long evaluations = 0;
   double seconds = 0.0;
+  Multipliers multipliers;  // at x, where the solver reports them
 };
 
 using LocalSolver = std::function<LocalSolution(const ScalarisedProblem&, std::span<const double>,

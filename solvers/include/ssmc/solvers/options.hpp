@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "ssmc/solvers/local_solver.hpp"
+
 namespace ssmc::solvers {
 
 struct SolverOptions {
@@ -29,6 +31,9 @@ struct SolverOptions {
   // Per local solve (one point of a sweep): evaluation/iteration cap and relative tolerance.
   int max_evaluations_per_point = 3000;
   double relative_tolerance = 1e-8;
+  // Ipopt: the problem's exact Lagrangian Hessian where it has one, or limited-memory L-BFGS
+  // (docs/solvers.md measures both on the SSMCMOP).
+  HessianChoice hessian = HessianChoice::exact;
 
   // Throws std::invalid_argument naming the field, the value and the rule.
   void validate() const;

@@ -46,6 +46,17 @@ class ScalarisedProblem {
   // Writes constraint_jacobian_pattern().size() values, in the pattern's order.
   void constraint_jacobian_values(std::span<const double> x, std::span<double> out) const;
 
+  bool has_hessian() const { return problem_.has_hessian(); }
+  // The lower triangle of the Hessian of  objective_factor * objective + sum_j multipliers[j] *
+  // constraint_j  (Ipopt's eval_h), in the order of hessian_pattern(): the problem's Lagrangian
+  // Hessian with objective weights objective_factor w_i / s_i, plus multiplier / s_k on each
+  // capped objective. Throws std::logic_error when the problem has no Hessian.
+  const problem::HessianPattern& hessian_pattern() const {
+    return problem_.lagrangian_hessian_pattern();
+  }
+  std::vector<double> lagrangian_hessian(std::span<const double> x, double objective_factor,
+                                         std::span<const double> multipliers) const;
+
   // Problem evaluations so far (a value and a value-with-gradient count one each).
   long evaluations() const { return evaluations_; }
 
