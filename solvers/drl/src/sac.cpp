@@ -160,6 +160,20 @@ std::vector<double> SacAgent::act(std::span<const double> observation, bool expl
   }
   if (explore && env_steps_ < static_cast<std::uint64_t>(config_.warmup_steps)) {
     for (double& a : action) a = rng_.uniform(-1.0, 1.0);
+  } else if (!explore) {
+    const CopiedAt now{gradient_steps_, normaliser_.count(), loads_};
+    if (eigen_actor_copied_at_ != now) {
+      eigen_actor_.capture(normaliser_, transformer_ ? encoder_.get() : nullptr, *actor_,
+                           observation_size_, action_size_);
+      eigen_actor_copied_at_ = now;
+    }
+    if (transformer_) {
+      action = eigen_actor_.decide(window_, condition_size_ > 0 ? weights_ : std::vector<double>{});
+    } else {
+      std::deque<std::vector<double>> one{
+          std::vector<double>(observation.begin(), observation.end())};
+      action = eigen_actor_.decide(one, condition_size_ > 0 ? weights_ : std::vector<double>{});
+    }
   } else {
     torch::NoGradGuard no_grad;
     torch::Tensor x = act_features(to_tensor(observation));
@@ -409,6 +423,7 @@ void SacAgent::save(const std::filesystem::path& dir) const {
 }
 
 void SacAgent::load(const std::filesystem::path& dir) {
+  ++loads_;  // the Eigen copy of the actor is stale from here, also if the load fails midway
   CheckpointReader r(dir, algorithm());
   r.require("observation_size", observation_size_);
   r.require("action_size", action_size_);

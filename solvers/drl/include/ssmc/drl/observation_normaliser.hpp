@@ -27,6 +27,10 @@ class ObservationNormaliser {
   bool enabled() const { return enabled_; }
   std::vector<double> mean() const { return mean_; }
   std::vector<double> variance() const;
+  double clip() const { return clip_; }
+  // The float32 mean and 1/sqrt(var + 1e-8) that normalise(tensor) applies.
+  const torch::Tensor& mean_tensor() const { return mean_tensor_; }
+  const torch::Tensor& inverse_std_tensor() const { return inv_std_tensor_; }
 
   void write(std::ostream& out) const;
   void read(std::istream& in);  // throws std::invalid_argument when the size differs

@@ -24,6 +24,7 @@
 
 #include "ssmc/drl/agent.hpp"
 #include "ssmc/drl/agent_config.hpp"
+#include "ssmc/drl/eigen_actor.hpp"
 #include "ssmc/drl/ensemble_critic.hpp"
 #include "ssmc/drl/flat_parameters.hpp"
 #include "ssmc/drl/mab.hpp"
@@ -103,6 +104,15 @@ class SacAgent final : public Agent {
 
   // Acting window: the latest K tokens (raw observation, previous action) of this episode.
   std::deque<std::vector<double>> window_;
+  // Deterministic decisions (evaluation, deployment) run on an Eigen copy of the actor, taken
+  // again when a gradient step, a normaliser update or a load has changed what it copies.
+  EigenActor eigen_actor_;
+  struct CopiedAt {
+    std::uint64_t gradient_steps, normaliser_count, loads;
+    bool operator==(const CopiedAt&) const = default;
+  };
+  std::optional<CopiedAt> eigen_actor_copied_at_;
+  std::uint64_t loads_ = 0;
   std::vector<double> previous_action_;
 };
 
