@@ -44,6 +44,11 @@ if(TARGET ssmc)
   add_test(NAME cli.ssmc_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:ssmc>)
   set_tests_properties(cli.ssmc_end_to_end PROPERTIES LABELS "cli" COST 500)
 endif()
+if(TARGET ssmc AND TARGET ssmc-drl)
+  add_test(NAME cli.two_programs
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/two_programs_test.sh $<TARGET_FILE:ssmc>)
+  set_tests_properties(cli.two_programs PROPERTIES LABELS "cli")
+endif()
 
 # libFuzzer targets of the readers (clang++ only; the `fuzz` preset, docs/reliability.md).
 option(SSMC_BUILD_FUZZERS "Build the libFuzzer targets of the readers" OFF)

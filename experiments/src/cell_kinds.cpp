@@ -138,6 +138,15 @@ std::vector<CellKind> make_registry() {
 #if SSMC_EXPERIMENTS_WITH_DRL
   kinds.push_back({"drl", drl_description, drl_options, "", detail::drl_algorithm_names,
                    detail::run_drl_cell, detail::check_drl_cell});
+#elif defined(SSMC_EXPERIMENTS_DRL_PROGRAM)
+  kinds.push_back({"drl",
+                   drl_description,
+                   drl_options,
+                   "in the program " SSMC_EXPERIMENTS_DRL_PROGRAM ", which links LibTorch",
+                   {},
+                   {},
+                   {},
+                   SSMC_EXPERIMENTS_DRL_PROGRAM});
 #else
   kinds.push_back(
       {"drl", drl_description, drl_options, "built without ssmc::drl (LibTorch)", {}, {}});
@@ -202,6 +211,7 @@ const CellKind& find_cell_kind(std::string_view name) {
 
 CellResult run_cell(const Cell& cell) {
   const CellKind& kind = find_cell_kind(cell.kind);
+  if (!kind.program.empty()) throw KindInOtherProgram(kind.name, kind.program);
   if (!kind.run)
     throw std::invalid_argument(
         fmt::format("cell kind '{}' is not built: {}", kind.name, kind.unavailable));

@@ -7,6 +7,7 @@
 //   drl       — a deep-RL agent trained on the environment, then evaluated.
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -47,10 +48,23 @@ struct CellKind {
   // Optional: throws std::invalid_argument for options the kind cannot run, so expand_cells
   // refuses them before the first cell starts (empty: the options are read when a cell runs).
   std::function<void(const Cell&)> check = {};
+  // Where the kind is not built here but in another program of the same build (`ssmc-drl` has
+  // the drl kind that `ssmc` leaves out): its name. A cell or study that needs the kind then
+  // throws KindInOtherProgram instead of skipping it.
+  std::string program = {};
 
   // The declaration of option `key`, or nullptr when the kind has no such option.
   const OptionSpec* option(std::string_view key) const;
   std::vector<std::string> option_names() const;
+};
+
+// The work needs a cell kind that another program of this build has: the program should hand the
+// command line over to `program` (experiments/app/main.cpp does).
+struct KindInOtherProgram : std::runtime_error {
+  KindInOtherProgram(const std::string& kind, std::string program_name)
+      : std::runtime_error("cell kind '" + kind + "' is in the program " + program_name),
+        program(std::move(program_name)) {}
+  std::string program;
 };
 
 const std::vector<CellKind>& cell_kinds();
