@@ -37,15 +37,8 @@ if(SSMC_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
 
-# The experiments library, with the deep-RL cell kind (`with_drl`) or without it. Without it in a
-# build that has LibTorch, the kind names the program that has it (`drl_program`), so that `ssmc`,
-# which links no LibTorch, hands such work to `ssmc-drl` (docs/experiments.md, "Two programs").
-function(ssmc_experiments_library name with_drl drl_program)
-  set(sources ${ssmc_experiments_sources})
-  if(with_drl)
-    list(APPEND sources src/drl_cell.cpp)
-  endif()
-  add_library(${name} ${sources})
+# Usage requirements of the experiments code, shared by its object library and both variants.
+function(ssmc_experiments_setup name)
   target_include_directories(${name}
     PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -60,6 +53,27 @@ function(ssmc_experiments_library name with_drl drl_program)
     target_link_libraries(${name} PRIVATE ssmc::solvers)
     target_compile_definitions(${name} PRIVATE SSMC_EXPERIMENTS_WITH_SOLVERS=1)
   endif()
+endfunction()
+
+# Only cell_kinds.cpp and evaluate.cpp depend on whether the deep-RL part is in: the other sources
+# are compiled once for both variants.
+set(ssmc_experiments_variant_sources src/cell_kinds.cpp src/evaluate.cpp)
+set(ssmc_experiments_common_sources ${ssmc_experiments_sources})
+list(REMOVE_ITEM ssmc_experiments_common_sources ${ssmc_experiments_variant_sources})
+add_library(ssmc_experiments_common OBJECT ${ssmc_experiments_common_sources})
+set_target_properties(ssmc_experiments_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
+ssmc_experiments_setup(ssmc_experiments_common)
+
+# The experiments library, with the deep-RL cell kind (`with_drl`) or without it. Without it in a
+# build that has LibTorch, the kind names the program that has it (`drl_program`), so that `ssmc`,
+# which links no LibTorch, hands such work to `ssmc-drl` (docs/experiments.md, "Two programs").
+function(ssmc_experiments_library name with_drl drl_program)
+  set(sources ${ssmc_experiments_variant_sources} $<TARGET_OBJECTS:ssmc_experiments_common>)
+  if(with_drl)
+    list(APPEND sources src/drl_cell.cpp)
+  endif()
+  add_library(${name} ${sources})
+  ssmc_experiments_setup(${name})
   if(with_drl)
     target_link_libraries(${name} PRIVATE ssmc::drl)
     target_compile_definitions(${name} PRIVATE SSMC_EXPERIMENTS_WITH_DRL=1)
@@ -74,8 +88,12 @@ set_target_properties(ssmc_experiments PROPERTIES EXPORT_NAME experiments)  # th
 install(TARGETS ssmc_experiments EXPORT ssmcTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
+add_library(ssmc_experiments_cli_objects OBJECT src/cli.cpp)
+target_include_directories(ssmc_experiments_cli_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ssmc_experiments_cli_objects
+  PUBLIC ssmc_experiments_common CLI11::CLI11 PRIVATE fmt::fmt ssmc_warnings)
 function(ssmc_experiments_cli_library name experiments)
-  add_library(${name} src/cli.cpp)
+  add_library(${name} $<TARGET_OBJECTS:ssmc_experiments_cli_objects>)
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_link_libraries(${name} PUBLIC ${experiments} CLI11::CLI11 PRIVATE fmt::fmt ssmc_warnings)
 endfunction()
