@@ -227,9 +227,9 @@ LocalSolution solve_with_ipopt(const ScalarisedProblem& problem, std::span<const
   options->SetStringValue("sb", "yes");  // no banner
   const bool exact_hessian = settings.hessian == HessianChoice::exact && problem.has_hessian();
   options->SetStringValue("hessian_approximation", exact_hessian ? "exact" : "limited-memory");
-  // The monotone barrier update (Ipopt's default). The adaptive one (Nocedal, Wächter, Waltz
-  // 2009) took half the iterations on most SSMCMOP fronts but failed to converge on 4 of 11
-  // points of seed 4 (docs/solvers.md).
+  // The barrier update stays Ipopt's monotone default: the adaptive one (Nocedal, Wächter, Waltz
+  // 2009) saved iterations on seed 6 but failed on one point of seed 1 and four of seed 4
+  // (docs/solvers.md).
   const Multipliers& duals = settings.dual_start;
   const bool warm = !duals.empty() && duals.lower.size() == problem.dimension() &&
                     duals.upper.size() == problem.dimension() &&

@@ -73,6 +73,12 @@ TEST_CASE("the Eigen actor decides as the LibTorch modules it copies", "[drl][ei
   }
   EigenActor copy;
   copy.capture(normaliser, transformer ? encoder.get() : nullptr, *actor, kObservation, kAction);
+  // The window overload with an encoder, the observation overload without.
+  auto decide = [&](const std::deque<std::vector<double>>& window,
+                    const std::vector<double>& condition) {
+    return transformer ? copy.decide(window, condition)
+                       : copy.decide(std::span<const double>(window.front()), condition);
+  };
   std::vector<double> condition;
   for (std::size_t k = 0; k < weights; ++k) condition.push_back(k == 0 ? 0.3 : 0.7);
   for (std::size_t length = 1; length <= (transformer ? std::size_t(kWindow) : 1); ++length) {
@@ -84,7 +90,7 @@ TEST_CASE("the Eigen actor decides as the LibTorch modules it copies", "[drl][ei
     }
     const std::vector<double> reference = libtorch_decision(
         normaliser, transformer ? encoder.get() : nullptr, *actor, window, condition);
-    const std::vector<double> eigen = copy.decide(window, condition);
+    const std::vector<double> eigen = decide(window, condition);
     REQUIRE(eigen.size() == reference.size());
     for (std::size_t i = 0; i < eigen.size(); ++i) {
       INFO("window " << length << ", action " << i);
@@ -98,9 +104,9 @@ TEST_CASE("the Eigen actor decides as the LibTorch modules it copies", "[drl][ei
   }
   std::deque<std::vector<double>> window{token(rng)};
   if (!transformer) window.front().resize(kObservation);
-  const std::vector<double> stale = copy.decide(window, condition);
+  const std::vector<double> stale = decide(window, condition);
   copy.capture(normaliser, transformer ? encoder.get() : nullptr, *actor, kObservation, kAction);
-  const std::vector<double> fresh = copy.decide(window, condition);
+  const std::vector<double> fresh = decide(window, condition);
   const std::vector<double> reference = libtorch_decision(
       normaliser, transformer ? encoder.get() : nullptr, *actor, window, condition);
   CHECK(fresh[0] == Approx(reference[0]).margin(1e-5));

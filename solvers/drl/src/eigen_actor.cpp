@@ -79,12 +79,11 @@ void EigenActor::capture(const ObservationNormaliser& normaliser, TransformerEnc
   features_.resize(layers_.front().weight.cols());
 }
 
-void EigenActor::normalise_into(std::span<const double> observation, Eigen::Ref<Vector> out) const {
-  for (std::size_t c = 0; c < observation_size_; ++c) {
-    const auto i = static_cast<Eigen::Index>(c);
-    const auto v = static_cast<float>(observation[c]);
-    out(i) = normalise_ ? std::clamp((v - mean_(i)) * inverse_std_(i), -clip_, clip_) : v;
-  }
+template <class V>
+void EigenActor::normalise(V&& v) const {
+  if (!normalise_) return;
+  for (Eigen::Index c = 0; c < static_cast<Eigen::Index>(observation_size_); ++c)
+    v(c) = std::clamp((v(c) - mean_(c)) * inverse_std_(c), -clip_, clip_);
 }
 
 void EigenActor::layer_norm(const Norm& norm, Vector& x) {
@@ -128,35 +127,42 @@ void EigenActor::encode() {
 std::vector<double> EigenActor::decide(const std::deque<std::vector<double>>& window,
                                        std::span<const double> condition) {
   if (!captured()) throw std::logic_error("EigenActor::decide before capture");
+  if (window_ == 0)
+    throw std::invalid_argument("EigenActor: an actor without encoder decides on one observation");
+  if (window.empty() || window.size() > static_cast<std::size_t>(window_))
+    throw std::invalid_argument(
+        fmt::format("EigenActor: {} tokens for a window of {}", window.size(), window_));
   const auto width = static_cast<Eigen::Index>(observation_size_ + action_size_);
-  Eigen::Index feature_size = 0;
-  if (window_ > 0) {
-    if (window.empty() || window.size() > static_cast<std::size_t>(window_))
-      throw std::invalid_argument(
-          fmt::format("EigenActor: {} tokens for a window of {}", window.size(), window_));
-    // Right-aligned as in the agent's act_features: the padded positions come first, as zeros
-    // normalised like any token (they are masked out of the attention).
-    const auto offset = static_cast<std::size_t>(window_) - window.size();
-    tokens_.setZero();
-    for (std::size_t j = 0; j < static_cast<std::size_t>(window_); ++j) {
-      padded_[j] = j < offset;
-      auto row = tokens_.row(static_cast<Eigen::Index>(j));
-      if (!padded_[j])
-        for (Eigen::Index c = 0; c < width; ++c)
-          row(c) = static_cast<float>(window[j - offset][static_cast<std::size_t>(c)]);
-      if (normalise_)
-        for (Eigen::Index c = 0; c < static_cast<Eigen::Index>(observation_size_); ++c)
-          row(c) = std::clamp((row(c) - mean_(c)) * inverse_std_(c), -clip_, clip_);
-    }
-    encode();
-    feature_size = model_dim_;
-  } else {
-    if (window.size() != 1)
-      throw std::invalid_argument(
-          "EigenActor: an actor without encoder decides on one observation");
-    normalise_into(window.front(), features_.head(static_cast<Eigen::Index>(observation_size_)));
-    feature_size = static_cast<Eigen::Index>(observation_size_);
+  // Right-aligned as in the agent's act_features: the padded positions come first, as zeros
+  // normalised like any token (they are masked out of the attention).
+  const auto offset = static_cast<std::size_t>(window_) - window.size();
+  tokens_.setZero();
+  for (std::size_t j = 0; j < static_cast<std::size_t>(window_); ++j) {
+    padded_[j] = j < offset;
+    auto row = tokens_.row(static_cast<Eigen::Index>(j));
+    if (!padded_[j])
+      for (Eigen::Index c = 0; c < width; ++c)
+        row(c) = static_cast<float>(window[j - offset][static_cast<std::size_t>(c)]);
+    normalise(row);
   }
+  encode();
+  return act(model_dim_, condition);
+}
+
+std::vector<double> EigenActor::decide(std::span<const double> observation,
+                                       std::span<const double> condition) {
+  if (!captured()) throw std::logic_error("EigenActor::decide before capture");
+  if (window_ > 0 || observation.size() != observation_size_)
+    throw std::invalid_argument(
+        fmt::format("EigenActor: an observation of {} entries for an actor {} encoder on {}",
+                    observation.size(), window_ > 0 ? "with an" : "without", observation_size_));
+  for (std::size_t c = 0; c < observation_size_; ++c)
+    features_(static_cast<Eigen::Index>(c)) = static_cast<float>(observation[c]);
+  normalise(features_);
+  return act(static_cast<Eigen::Index>(observation_size_), condition);
+}
+
+std::vector<double> EigenActor::act(Eigen::Index feature_size, std::span<const double> condition) {
   if (feature_size + static_cast<Eigen::Index>(condition.size()) != features_.size())
     throw std::invalid_argument(fmt::format("EigenActor: {} features and {} weights for {} inputs",
                                             feature_size, condition.size(), features_.size()));

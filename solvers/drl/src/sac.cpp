@@ -167,26 +167,18 @@ std::vector<double> SacAgent::act(std::span<const double> observation, bool expl
                            observation_size_, action_size_);
       eigen_actor_copied_at_ = now;
     }
-    if (transformer_) {
-      action = eigen_actor_.decide(window_, condition_size_ > 0 ? weights_ : std::vector<double>{});
-    } else {
-      std::deque<std::vector<double>> one{
-          std::vector<double>(observation.begin(), observation.end())};
-      action = eigen_actor_.decide(one, condition_size_ > 0 ? weights_ : std::vector<double>{});
-    }
+    const std::span<const double> condition =
+        condition_size_ > 0 ? std::span<const double>(weights_) : std::span<const double>();
+    action = transformer_ ? eigen_actor_.decide(window_, condition)
+                          : eigen_actor_.decide(observation, condition);
   } else {
     torch::NoGradGuard no_grad;
     torch::Tensor x = act_features(to_tensor(observation));
     if (condition_size_ > 0) x = torch::cat({x, to_tensor(weights_)}, -1);
     const auto out = actor_->forward(x).chunk(2, -1);
-    torch::Tensor a;
-    if (explore) {
-      const torch::Tensor log_std = out[1].clamp(log_std_min, log_std_max);
-      a = torch::tanh(out[0] + torch::exp(log_std) * standard_normal(out[0].sizes(), rng_));
-    } else {
-      a = torch::tanh(out[0]);
-    }
-    action = to_vector(a[0]);
+    const torch::Tensor log_std = out[1].clamp(log_std_min, log_std_max);
+    action = to_vector(
+        torch::tanh(out[0] + torch::exp(log_std) * standard_normal(out[0].sizes(), rng_))[0]);
   }
   previous_action_ = action;
   return action;

@@ -27,10 +27,13 @@ class EigenActor {
                MlpImpl& actor, std::size_t observation_size, std::size_t action_size);
   bool captured() const { return !layers_.empty(); }
 
-  // `window`: the tokens (observation, previous action), oldest first, at most K of them; without
-  // an encoder, one entry: the observation. `condition`: the weights appended to the features of
-  // a weight-conditioned actor, else empty. Returns tanh of the mean, in [-1, 1]^action_size.
+  // With an encoder: `window` holds the tokens (observation, previous action), oldest first, at
+  // most K of them. `condition`: the weights appended to the features of a weight-conditioned
+  // actor, else empty. Returns tanh of the mean, in [-1, 1]^action_size.
   std::vector<double> decide(const std::deque<std::vector<double>>& window,
+                             std::span<const double> condition);
+  // Without an encoder: on the observation itself.
+  std::vector<double> decide(std::span<const double> observation,
                              std::span<const double> condition);
 
  private:
@@ -43,8 +46,11 @@ class EigenActor {
   struct Norm {
     Vector gain, bias;
   };
-  void normalise_into(std::span<const double> observation, Eigen::Ref<Vector> out) const;
+  // The observation part (first observation_size entries) of `v`, in place.
+  template <class V>
+  void normalise(V&& v) const;
   void encode();  // tokens_ -> features_ (first model_dim entries)
+  std::vector<double> act(Eigen::Index feature_size, std::span<const double> condition);
   static void layer_norm(const Norm& norm, Vector& x);
 
   std::size_t observation_size_ = 0, action_size_ = 0;
