@@ -27,11 +27,71 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Each worker thread reads the database on its own connection, to skip cells that another sweep
+// on the same file finished after this one started; a failure to read only costs the skip (the
+// commit checks again under the write lock).
+class WorkerReaders {
+ public:
+  explicit WorkerReaders(std::filesystem::path database) : database_(std::move(database)) {}
+
+  // The calling thread's worker number (0, 1, ... in the order they first ask).
+  std::size_t this_worker() {
+    std::lock_guard lock(mutex_);
+    const auto [it, added] = index_.try_emplace(std::this_thread::get_id(), 0);
+    if (added) {
+      it->second = index_.size() - 1;
+      try {
+        readers_[it->second].emplace(ResultStore::open_existing(database_, IntegrityCheck::skip));
+      } catch (const std::exception&) {
+      }
+    }
+    return it->second;
+  }
+  // Whether another sweep has finished the cell of `key`; false when it cannot tell.
+  bool done_elsewhere(std::size_t worker, const std::string& key) {
+    std::optional<ResultStore>* reader = nullptr;
+    {
+      std::lock_guard lock(mutex_);
+      reader = &readers_[worker];  // map nodes stay put
+    }
+    try {
+      return *reader && (*reader)->is_done(key);
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+
+ private:
+  const std::filesystem::path database_;
+  std::mutex mutex_;
+  std::map<std::thread::id, std::size_t> index_;
+  std::map<std::size_t, std::optional<ResultStore>> readers_;
+};
+
+struct Finished {
+  const Cell* cell = nullptr;
+  detail::Execution execution;
+  bool done_elsewhere = false;
+};
+
+// The line of a committed cell: "[k/n] cell state (elapsed, ETA)".
+void log_finished(std::ostream& log, const Finished& f, std::size_t position, std::size_t total,
+                  Clock::time_point start, std::size_t committed, std::size_t remaining) {
+  const std::string state = f.done_elsewhere ? "done by another sweep"
+                            : f.execution.record.done
+                                ? fmt::format("done in {:.2f} s", f.execution.record.wall_s)
+                                : "FAILED: " + f.execution.record.error;
+  log << fmt::format(
+      "[{}/{}] {} {} ({})\n", position, total, detail::describe(*f.cell), state,
+      detail::progress_note(std::chrono::duration<double>(Clock::now() - start).count(), committed,
+                            remaining));
+  log.flush();
+}
+
 SweepSummary sweep_cells(const Study& study, const std::vector<Cell>& cells, ResultStore& store,
                          const SweepOptions& options, Clock::time_point start) {
   store.register_experiment(study, cells.size());
   const auto done = store.done_keys(study.experiment());
-  const std::filesystem::path database = store.path();
 
   SweepSummary summary;
   summary.cells = cells.size();
@@ -50,11 +110,6 @@ SweepSummary sweep_cells(const Study& study, const std::vector<Cell>& cells, Res
                                 study.experiment(), cells.size(), summary.already_done,
                                 pending.size(), jobs);
 
-  struct Finished {
-    const Cell* cell;
-    detail::Execution execution;
-    bool done_elsewhere = false;
-  };
   std::mutex mutex;
   std::condition_variable ready;
   std::deque<Finished> finished;
@@ -62,42 +117,15 @@ SweepSummary sweep_cells(const Study& study, const std::vector<Cell>& cells, Res
   // starts another cell (the cell a worker is running cannot be interrupted from here).
   std::atomic<bool> stop{false};
   std::atomic<std::size_t> started{0};
-
-  // Worker threads: Boost.Asio's pool, one task per pending cell. Each worker reads the database
-  // on its own connection, to skip cells that another sweep on the same file finished after this
-  // one started; a failure to read only costs the skip (the commit checks again under the write
-  // lock).
-  std::mutex workers_mutex;
-  std::map<std::thread::id, std::size_t> worker_index;
-  std::map<std::size_t, std::optional<ResultStore>> readers;  // nodes stay put: one per worker
-  auto this_worker = [&]() -> std::size_t {
-    std::lock_guard lock(workers_mutex);
-    const auto [it, added] = worker_index.try_emplace(std::this_thread::get_id(), 0);
-    if (added) {
-      it->second = worker_index.size() - 1;
-      try {
-        readers[it->second].emplace(ResultStore::open_existing(database, IntegrityCheck::skip));
-      } catch (const std::exception&) {
-      }
-    }
-    return it->second;
-  };
+  WorkerReaders readers(store.path());
+  // Worker threads: Boost.Asio's pool, one task per pending cell.
   boost::asio::thread_pool pool(jobs);  // last, so that it is joined first on the way out
   for (std::size_t k = 0; k < pending.size(); ++k)
     boost::asio::post(pool, [&, k] {
       if (stop) return;
       ++started;
-      const std::size_t id = this_worker();
-      std::optional<ResultStore>& reader = [&]() -> std::optional<ResultStore>& {
-        std::lock_guard lock(workers_mutex);
-        return readers[id];
-      }();
-      bool done_meanwhile = false;
-      try {
-        done_meanwhile = reader && reader->is_done(pending[k]->key);
-      } catch (const std::exception&) {
-      }
-      Finished f{pending[k], {}, done_meanwhile};
+      const std::size_t id = readers.this_worker();
+      Finished f{pending[k], {}, readers.done_elsewhere(id, pending[k]->key)};
       if (!f.done_elsewhere)
         f.execution = detail::execute(*pending[k], fmt::format("thread {}", id));
       {
@@ -107,6 +135,7 @@ SweepSummary sweep_cells(const Study& study, const std::vector<Cell>& cells, Res
       ready.notify_one();
     });
 
+  // This thread commits the finished cells in the order they finish.
   std::size_t committed = 0;
   try {
     for (; committed < pending.size(); ++committed) {
@@ -125,18 +154,9 @@ SweepSummary sweep_cells(const Study& study, const std::vector<Cell>& cells, Res
       } else {
         ++summary.failed;
       }
-      if (options.log) {
-        const std::string state = f.done_elsewhere ? "done by another sweep"
-                                  : f.execution.record.done
-                                      ? fmt::format("done in {:.2f} s", f.execution.record.wall_s)
-                                      : "FAILED: " + f.execution.record.error;
-        *options.log << fmt::format(
-            "[{}/{}] {} {} ({})\n", summary.already_done + committed + 1, cells.size(),
-            detail::describe(*f.cell), state,
-            detail::progress_note(std::chrono::duration<double>(Clock::now() - start).count(),
-                                  committed + 1, pending.size() - committed - 1));
-        options.log->flush();
-      }
+      if (options.log)
+        log_finished(*options.log, f, summary.already_done + committed + 1, cells.size(), start,
+                     committed + 1, pending.size() - committed - 1);
     }
   } catch (const std::exception& e) {
     stop = true;

@@ -83,128 +83,151 @@ Comparison compare(std::span<const Front> fronts, const CompareOptions& options)
   return compare(std::move(runs), options);
 }
 
+namespace {
+
+// Stage 1: the runs grouped by scenario, in the order the scenarios first appear; each run keeps
+// only its non-dominated feasible points from here on.
+std::vector<std::pair<std::string, ScenarioRuns>> group_by_scenario(Runs& input) {
+  std::vector<std::pair<std::string, ScenarioRuns>> groups;
+  std::map<std::string, std::size_t> at;
+  for (Run& run : input.runs()) {
+    const auto [it, added] = at.try_emplace(run.scenario, groups.size());
+    if (added) groups.emplace_back(run.scenario, ScenarioRuns{});
+    ScenarioRuns& scenario = groups[it->second].second;
+    scenario.runs.push_back({run.solver, run.seed, run.feasible.size()});
+    scenario.fronts.push_back(non_dominated(run.feasible));
+    run.feasible = PointSet(run.feasible.dimension());
+  }
+  return groups;
+}
+
+// Stage 2: the scenario's normalisation, hypervolume frame and reference front (the normalised
+// non-dominated union of its runs' fronts).
+ScenarioFrame scenario_frame(const std::string& scenario, const std::vector<PointSet>& sets,
+                             const CompareOptions& options, std::span<const Direction> directions) {
+  const std::size_t m = directions.size();
+  PointSet union_points(m);
+  std::size_t union_size = 0;
+  for (const PointSet& set : sets) union_size += set.size();
+  union_points.reserve(union_size);
+  for (const PointSet& set : sets) {
+    for (std::size_t i = 0; i < set.size(); ++i) union_points.push_back(set[i]);
+  }
+  ScenarioFrame sf;
+  sf.scenario = scenario;
+  sf.has_feasible_points = !union_points.empty();
+  try {
+    if (sf.has_feasible_points) {
+      sf.normalisation = Normalisation::of_union(sets);
+      sf.frame = make_frame(options.reference, sets, directions);
+    } else {
+      // Nothing feasible to normalise by: every run scores HV 0 and infinite distances, and the
+      // scenario is flagged rather than aborting the other scenarios' comparison.
+      sf.normalisation.ideal.assign(m, not_a_number);
+      sf.normalisation.nadir.assign(m, not_a_number);
+      sf.frame.reference = options.reference.is_user()
+                               ? to_minimisation(*options.reference.user_point(), directions)
+                               : std::vector<double>(m, 1.0 + options.reference.offset());
+    }
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("scenario '" + scenario + "': " + e.what());
+  }
+  if (sf.frame.reference.size() != m) {
+    throw std::invalid_argument("reference point has " + std::to_string(sf.frame.reference.size()) +
+                                " coordinates; the fronts have " + std::to_string(m) +
+                                " objectives");
+  }
+  sf.reference_front =
+      sf.has_feasible_points ? sf.normalisation.apply(non_dominated(union_points)) : PointSet(m);
+  return sf;
+}
+
+// Stage 3: each run's indicators in the scenario's frame (HV) and normalised space (distances).
+RunIndicators score_run(const ScenarioFrame& sf, const ScoredRun& run, const PointSet& front) {
+  RunIndicators r;
+  r.scenario = sf.scenario;
+  r.solver = run.solver;
+  r.seed = run.seed;
+  r.feasible_points = run.feasible;
+  r.front_points = front.size();
+  r.hypervolume = sf.frame.hypervolume(front);
+  if (front.empty()) {
+    r.igd = r.igd_plus = r.gd = r.additive_epsilon = infinity;
+    r.spacing = not_a_number;
+  } else {
+    const PointSet normalised = sf.normalisation.apply(front);
+    r.igd = inverted_generational_distance(normalised, sf.reference_front);
+    r.igd_plus = inverted_generational_distance_plus(normalised, sf.reference_front);
+    r.gd = generational_distance(normalised, sf.reference_front);
+    r.additive_epsilon = additive_epsilon(normalised, sf.reference_front);
+    r.spacing = normalised.size() >= 2 ? spacing(normalised) : not_a_number;
+  }
+  return r;
+}
+
+// Stage 4: per solver, summaries of each indicator, the rank and the tests on the hypervolume.
+std::vector<SolverSummary> summarise_solvers(const std::string& scenario,
+                                             std::span<const RunIndicators> scenario_runs) {
+  std::map<std::string, std::vector<RunIndicators>> by_solver;
+  std::vector<IndicatorSample> hv_samples;
+  for (const RunIndicators& r : scenario_runs) {
+    by_solver[r.solver].push_back(r);
+    hv_samples.push_back({r.scenario, r.solver, r.hypervolume});
+  }
+  std::vector<SolverSummary> summaries;
+  for (const GroupStatistics& g : rank_groups(hv_samples, true)) {
+    const auto& rs = by_solver[g.solver];
+    SolverSummary s;
+    s.scenario = scenario;
+    s.solver = g.solver;
+    s.runs = rs.size();
+    s.hypervolume = g.summary;
+    s.igd_plus = summarise(column(rs, &RunIndicators::igd_plus));
+    s.igd = summarise(column(rs, &RunIndicators::igd));
+    s.additive_epsilon = summarise(column(rs, &RunIndicators::additive_epsilon));
+    s.rank = g.rank;
+    s.best = g.best;
+    s.p_value = g.p_value;
+    s.a12 = g.a12;
+    summaries.push_back(s);
+  }
+  return summaries;
+}
+
+// Stage 5 (two objectives): each solver's 50 % attainment surface, in the order solvers appear.
+void add_median_attainment(const ScenarioFrame& sf, const ScenarioRuns& group,
+                           std::vector<AttainmentSurface>& out) {
+  std::vector<std::string> solver_order;
+  for (const ScoredRun& run : group.runs)
+    if (std::find(solver_order.begin(), solver_order.end(), run.solver) == solver_order.end())
+      solver_order.push_back(run.solver);
+  for (const std::string& solver : solver_order) {
+    std::vector<PointSet> solver_runs;
+    for (std::size_t k = 0; k < group.runs.size(); ++k) {
+      if (group.runs[k].solver == solver) solver_runs.push_back(group.fronts[k]);
+    }
+    const PointSet surface =
+        sf.has_feasible_points ? median_attainment_surface_2d(solver_runs) : PointSet(2);
+    out.push_back({sf.scenario, solver, surface});
+  }
+}
+
+}  // namespace
+
 Comparison compare(Runs input, const CompareOptions& options) {
   if (input.point_count() == 0) throw std::invalid_argument("compare: the fronts hold no points");
   Comparison result;
   result.objective_names = input.objective_names();
   result.directions = input.directions();
   result.user_reference = options.reference.is_user();
-
-  std::vector<std::string> scenario_order;
-  std::map<std::string, ScenarioRuns> by_scenario;
-  for (Run& run : input.runs()) {
-    if (by_scenario.find(run.scenario) == by_scenario.end()) scenario_order.push_back(run.scenario);
-    ScenarioRuns& scenario = by_scenario[run.scenario];
-    scenario.runs.push_back({run.solver, run.seed, run.feasible.size()});
-    scenario.fronts.push_back(non_dominated(run.feasible));
-    run.feasible = PointSet(run.feasible.dimension());  // only the front is needed from here on
-  }
-
-  for (const std::string& scenario : scenario_order) {
-    const std::vector<ScoredRun>& runs = by_scenario[scenario].runs;
-    const std::vector<PointSet>& sets = by_scenario[scenario].fronts;
-    const std::size_t m = result.objective_names.size();
-    PointSet union_points(m);
-    std::size_t union_size = 0;
-    for (const PointSet& set : sets) union_size += set.size();
-    union_points.reserve(union_size);
-    for (const PointSet& set : sets) {
-      for (std::size_t i = 0; i < set.size(); ++i) union_points.push_back(set[i]);
-    }
-    ScenarioFrame sf;
-    sf.scenario = scenario;
-    sf.has_feasible_points = !union_points.empty();
-    try {
-      if (sf.has_feasible_points) {
-        sf.normalisation = Normalisation::of_union(sets);
-        sf.frame = make_frame(options.reference, sets, result.directions);
-      } else {
-        // Nothing feasible to normalise by: every run scores HV 0 and infinite distances, and the
-        // scenario is flagged rather than aborting the other scenarios' comparison.
-        sf.normalisation.ideal.assign(m, not_a_number);
-        sf.normalisation.nadir.assign(m, not_a_number);
-        sf.frame.reference =
-            options.reference.is_user()
-                ? to_minimisation(*options.reference.user_point(), result.directions)
-                : std::vector<double>(m, 1.0 + options.reference.offset());
-      }
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument("scenario '" + scenario + "': " + e.what());
-    }
-    if (sf.frame.reference.size() != m) {
-      throw std::invalid_argument(
-          "reference point has " + std::to_string(sf.frame.reference.size()) +
-          " coordinates; the fronts have " + std::to_string(m) + " objectives");
-    }
-    sf.reference_front =
-        sf.has_feasible_points ? sf.normalisation.apply(non_dominated(union_points)) : PointSet(m);
-    union_points = PointSet(m);
-
+  for (const auto& [scenario, group] : group_by_scenario(input)) {
+    ScenarioFrame sf = scenario_frame(scenario, group.fronts, options, result.directions);
     std::vector<RunIndicators> scenario_runs;
-    for (std::size_t k = 0; k < runs.size(); ++k) {
-      const ScoredRun& run = runs[k];
-      const PointSet& front = sets[k];
-      RunIndicators r;
-      r.scenario = scenario;
-      r.solver = run.solver;
-      r.seed = run.seed;
-      r.feasible_points = run.feasible;
-      r.front_points = front.size();
-      r.hypervolume = sf.frame.hypervolume(front);
-      if (front.empty()) {
-        r.igd = r.igd_plus = r.gd = r.additive_epsilon = infinity;
-        r.spacing = not_a_number;
-      } else {
-        const PointSet normalised = sf.normalisation.apply(front);
-        r.igd = inverted_generational_distance(normalised, sf.reference_front);
-        r.igd_plus = inverted_generational_distance_plus(normalised, sf.reference_front);
-        r.gd = generational_distance(normalised, sf.reference_front);
-        r.additive_epsilon = additive_epsilon(normalised, sf.reference_front);
-        r.spacing = normalised.size() >= 2 ? spacing(normalised) : not_a_number;
-      }
-      scenario_runs.push_back(r);
-    }
-
-    // Per solver: summaries of each indicator, rank and tests on the hypervolume.
-    std::vector<std::string> solver_order;
-    std::map<std::string, std::vector<RunIndicators>> by_solver;
-    for (const RunIndicators& r : scenario_runs) {
-      if (by_solver.find(r.solver) == by_solver.end()) solver_order.push_back(r.solver);
-      by_solver[r.solver].push_back(r);
-    }
-    std::vector<IndicatorSample> hv_samples;
-    for (const RunIndicators& r : scenario_runs) {
-      hv_samples.push_back({r.scenario, r.solver, r.hypervolume});
-    }
-    std::vector<SolverSummary> summaries;
-    for (const GroupStatistics& g : rank_groups(hv_samples, true)) {
-      const auto& rs = by_solver[g.solver];
-      SolverSummary s;
-      s.scenario = scenario;
-      s.solver = g.solver;
-      s.runs = rs.size();
-      s.hypervolume = g.summary;
-      s.igd_plus = summarise(column(rs, &RunIndicators::igd_plus));
-      s.igd = summarise(column(rs, &RunIndicators::igd));
-      s.additive_epsilon = summarise(column(rs, &RunIndicators::additive_epsilon));
-      s.rank = g.rank;
-      s.best = g.best;
-      s.p_value = g.p_value;
-      s.a12 = g.a12;
-      summaries.push_back(s);
-    }
-
-    if (result.objective_names.size() == 2) {
-      for (const std::string& solver : solver_order) {
-        std::vector<PointSet> solver_runs;
-        for (std::size_t k = 0; k < runs.size(); ++k) {
-          if (runs[k].solver == solver) solver_runs.push_back(sets[k]);
-        }
-        const PointSet surface =
-            sf.has_feasible_points ? median_attainment_surface_2d(solver_runs) : PointSet(2);
-        result.median_attainment.push_back({scenario, solver, surface});
-      }
-    }
+    for (std::size_t k = 0; k < group.runs.size(); ++k)
+      scenario_runs.push_back(score_run(sf, group.runs[k], group.fronts[k]));
+    const std::vector<SolverSummary> summaries = summarise_solvers(scenario, scenario_runs);
+    if (result.objective_names.size() == 2)
+      add_median_attainment(sf, group, result.median_attainment);
     result.runs.insert(result.runs.end(), scenario_runs.begin(), scenario_runs.end());
     result.solvers.insert(result.solvers.end(), summaries.begin(), summaries.end());
     result.scenarios.push_back(std::move(sf));

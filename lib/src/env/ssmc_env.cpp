@@ -192,24 +192,10 @@ void check_no_nan(const SsmcStep& step) {
 }
 }  // namespace
 
-SsmcStep SsmcEnv::step(std::span<const double> action) {
-  check_started("SsmcEnv::step");
+std::vector<double> SsmcEnv::move_uavs(std::span<const double> action, SlotInfo& info) {
   const Scenario& s = scenario();
-  const std::size_t T = s.slot_count();
-  if (slot_ >= T)
-    throw std::invalid_argument("SsmcEnv::step: the episode ended after " + std::to_string(T) +
-                                " slots; call reset(seed)");
-  check_action("SsmcEnv::step", action);
-  const std::size_t t = ++slot_;
   const auto& reg = s.region;
   const std::size_t nu = uav_count();
-  const std::size_t na = realisation_.alice_track.size(), ne = realisation_.eve_track.size();
-
-  SsmcStep out;
-  SlotInfo& info = out.info;
-  info.slot = t;
-  info.time_s = static_cast<double>(t) * s.time.slot_s;
-
   std::vector<double> power_w(nu);
   for (std::size_t u = 0; u < nu; ++u) {
     const UavCommand c = decode(action.subspan(4 * u, 4));
@@ -250,9 +236,12 @@ SsmcStep SsmcEnv::step(std::span<const double> action) {
     info.out_of_region = info.out_of_region || outside;
     info.energy_j += energy;
   }
+  return power_w;
+}
 
-  const SlotLinks<double> links =
-      evaluate_links(s, links_, realisation_, t, uav_position_, power_w);
+void SsmcEnv::record_geometry(SlotInfo& info) const {
+  const std::size_t t = info.slot;
+  const std::size_t na = realisation_.alice_track.size(), ne = realisation_.eve_track.size();
   info.serving_satellite = realisation_.serving_satellite[t];
   info.satellite_position = realisation_.serving_satellite_position(t);
   info.satellite_elevation_deg =
@@ -267,47 +256,62 @@ SsmcStep SsmcEnv::step(std::span<const double> action) {
     info.distance_satellite_eve_m.push_back(
         (info.satellite_position - info.eve_position.back()).norm());
   }
-  for (std::size_t u = 0; u < nu; ++u) {
+  for (std::size_t u = 0; u < uav_count(); ++u) {
     for (std::size_t v = 0; v < na; ++v)
       info.distance_uav_alice_m.push_back((uav_position_[u] - info.alice_position[v]).norm());
     for (std::size_t v = 0; v < ne; ++v)
       info.distance_uav_eve_m.push_back((uav_position_[u] - info.eve_position[v]).norm());
   }
+}
+
+void SsmcEnv::record_links(const SlotLinks<double>& links, SlotInfo& info) const {
+  const double limit_dbm = scenario().radio.interference_limit_dbm;
   info.rate_alice_bps_hz = links.rate_alice_bps_hz;
   info.rate_eve_bps_hz = links.rate_eve_bps_hz;
   info.secrecy_rate_bps_hz = links.secrecy_bps_hz;
-  for (std::size_t v = 0; v < na; ++v) {
-    info.interference_alice_dbm.push_back(units::watt_to_dbm(links.jamming_alice_w[v]));
-    info.c6_margin_db.push_back(s.radio.interference_limit_dbm -
-                                info.interference_alice_dbm.back());
+  for (double jamming_w : links.jamming_alice_w) {
+    info.interference_alice_dbm.push_back(units::watt_to_dbm(jamming_w));
+    info.c6_margin_db.push_back(limit_dbm - info.interference_alice_dbm.back());
     info.c6_violated = info.c6_violated || info.c6_margin_db.back() < 0.0;
   }
-  for (std::size_t v = 0; v < ne; ++v) {
-    info.interference_eve_dbm.push_back(units::watt_to_dbm(links.jamming_eve_w[v]));
-    info.c7_margin_db.push_back(s.radio.interference_limit_dbm - info.interference_eve_dbm.back());
+  for (double jamming_w : links.jamming_eve_w) {
+    info.interference_eve_dbm.push_back(units::watt_to_dbm(jamming_w));
+    info.c7_margin_db.push_back(limit_dbm - info.interference_eve_dbm.back());
     info.c7_violated = info.c7_violated || info.c7_margin_db.back() < 0.0;
   }
+}
 
-  // Eq. 18 with penalties that never pay (docs/model.md): factors < 1 on R1, and on R2 a factor > 1
-  // applied to |E| so that a negative slot energy (descent, braking) is not rewarded either.
-  const auto& rw = s.reward;
+std::array<double, 2> slot_reward(const RewardParameters& rw, const SlotInfo& info) {
   const double w_c =
       (info.c6_violated ? rw.c6_penalty : 1.0) * (info.c7_violated ? rw.c7_penalty : 1.0);
   const double severity = info.out_of_region_severity;
   const double k_secrecy = 1.0 - (1.0 - rw.out_of_region_secrecy_factor) * severity;
   const double k_energy = 1.0 + (rw.out_of_region_energy_factor - 1.0) * severity;
   const double r1 = rw.secrecy_scale * w_c * k_secrecy * info.secrecy_rate_bps_hz;
-  double r2;
-  if (rw.paper_literal) {
-    r2 = -rw.energy_scale * w_c * k_energy * info.energy_j;
-  } else {
-    const double factor = k_energy / std::max(w_c, 1e-12);
-    r2 = -rw.energy_scale * (info.energy_j + (factor - 1.0) * std::abs(info.energy_j));
-  }
-  info.reward = {r1, r2};
+  if (rw.paper_literal) return {r1, -rw.energy_scale * w_c * k_energy * info.energy_j};
+  const double factor = k_energy / std::max(w_c, 1e-12);
+  return {r1, -rw.energy_scale * (info.energy_j + (factor - 1.0) * std::abs(info.energy_j))};
+}
 
+SsmcStep SsmcEnv::step(std::span<const double> action) {
+  check_started("SsmcEnv::step");
+  const Scenario& s = scenario();
+  const std::size_t T = s.slot_count();
+  if (slot_ >= T)
+    throw std::invalid_argument("SsmcEnv::step: the episode ended after " + std::to_string(T) +
+                                " slots; call reset(seed)");
+  check_action("SsmcEnv::step", action);
+  const std::size_t t = ++slot_;
+  SsmcStep out;
+  SlotInfo& info = out.info;
+  info.slot = t;
+  info.time_s = static_cast<double>(t) * s.time.slot_s;
+  const std::vector<double> power_w = move_uavs(action, info);
+  record_geometry(info);
+  record_links(evaluate_links(s, links_, realisation_, t, uav_position_, power_w), info);
+  info.reward = slot_reward(s.reward, info);
   out.observation = observation();
-  out.reward = {r1, r2};
+  out.reward = {info.reward[0], info.reward[1]};
   out.terminated = false;
   out.truncated = (t == T);
   check_no_nan(out);

@@ -114,11 +114,7 @@ EvaluationWithGradient Ssmcmop::evaluate_with_gradient(std::span<const double> x
 
 EvaluationWithGradient Ssmcmop::evaluate_with_gradient_impl(std::span<const double> x,
                                                             bool gradient) const {
-  const Scenario& s = scenario_;
-  const double dt = s.time.slot_s;
-  const double T = static_cast<double>(slots_);
   const std::size_t n = dimension();
-  const std::size_t na = s.alices.size(), ne = s.eves.size();
   EvaluationWithGradient out;
   out.value.objectives.assign(2, 0.0);
   out.value.inequalities.assign(inequality_count(), 0.0);
@@ -127,15 +123,23 @@ EvaluationWithGradient Ssmcmop::evaluate_with_gradient_impl(std::span<const doub
     out.inequality_jacobian = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(inequality_count()),
                                                     static_cast<Eigen::Index>(n));
   }
+  const std::vector<SsmcmopSlot> per_slot = slots(x);
+  add_motion_terms(x, per_slot, gradient, out);
+  add_radio_terms(x, per_slot, gradient, out);
+  return out;
+}
+
+void Ssmcmop::add_motion_terms(std::span<const double> x, std::span<const SsmcmopSlot> per_slot,
+                               bool gradient, EvaluationWithGradient& out) const {
+  const Scenario& s = scenario_;
+  const double dt = s.time.slot_s;
+  const double T = static_cast<double>(slots_);
   auto& g = out.value.inequalities;
   const std::size_t speed_h0 = 0, speed_v0 = slots_ * uavs_, c5_0 = 2 * slots_ * uavs_;
-  const std::size_t c6_0 = c5_0 + uavs_, c7_0 = c6_0 + slots_ * na;
   const double h2 = std::pow(s.uav.max_horizontal_speed_mps * dt, 2);
   const double v2 = std::pow(s.uav.max_vertical_speed_mps * dt, 2);
   const double e0 = s.uav.energy_budget_j;
-
   // Objective f2 and the motion constraints.
-  const std::vector<SsmcmopSlot> per_slot = slots(x);
   double f2 = 0.0;
   for (const auto& slot : per_slot) f2 += slot.energy_j;
   out.value.objectives[1] = f2 / T;
@@ -191,7 +195,15 @@ EvaluationWithGradient Ssmcmop::evaluate_with_gradient_impl(std::span<const doub
     }
   }
   for (std::size_t u = 0; u < uavs_; ++u) g[c5_0 + u] -= 1.0;
+}
 
+void Ssmcmop::add_radio_terms(std::span<const double> x, std::span<const SsmcmopSlot> per_slot,
+                              bool gradient, EvaluationWithGradient& out) const {
+  const Scenario& s = scenario_;
+  const double T = static_cast<double>(slots_);
+  const std::size_t na = s.alices.size(), ne = s.eves.size();
+  auto& g = out.value.inequalities;
+  const std::size_t c6_0 = 2 * slots_ * uavs_ + uavs_, c7_0 = c6_0 + slots_ * na;
   // Objective f1 and C6/C7: AutoDiff over the 4U variables of each slot.
   double f1 = 0.0;
   for (std::size_t t = 1; t <= slots_; ++t) {
@@ -240,7 +252,6 @@ EvaluationWithGradient Ssmcmop::evaluate_with_gradient_impl(std::span<const doub
     for (std::size_t v = 0; v < ne; ++v) g[c7_0 + (t - 1) * ne + v] = (jam_e[v] - limit_dbm) / 10.0;
   }
   out.value.objectives[0] = -f1 / T;
-  return out;
 }
 
 double Ssmcmop::power_bound_dbm(std::size_t t, std::size_t uav, const Eigen::Vector3d& p) const {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <fstream>
@@ -279,209 +280,257 @@ Evaluation evaluate_agent(Agent& agent, TrainingEnvironment& env,
   return e;
 }
 
+namespace {
+
+// One call of train(): the run's files and logs, the state a checkpoint carries, and the loop of
+// training episodes with their evaluations, validation and checkpoints.
+class TrainingRun {
+ public:
+  TrainingRun(Agent& agent, TrainingEnvironment& env, const TrainerOptions& options)
+      : agent_(agent),
+        env_(env),
+        options_(options),
+        files_(!options.out_dir.empty()),
+        selecting_(options.validation_episodes > 0),
+        checkpoint_dir_(options.out_dir / "checkpoint"),
+        best_dir_(options.out_dir / "best"),
+        csv_path_(options.out_dir / "evaluations.csv"),
+        validation_csv_path_(options.out_dir / "validation.csv"),
+        training_csv_path_(options.out_dir / "training.csv"),
+        csv_(csv_header(env.reward_size(), env.metric_names())) {}
+
+  TrainingResult run();
+
+ private:
+  bool checkpoint_to_resume();
+  void resume();
+  void start_fresh();
+  double elapsed() const {
+    return elapsed_before_ +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  }
+  void save_to(const fs::path& dir, const nlohmann::json& extra);
+  void save() { save_to(checkpoint_dir_, nlohmann::json::object()); }
+  void evaluate();
+  void validate(const std::vector<std::vector<double>>& sweep);
+  bool stopping() const { return options_.handle_signals && stop_requested().load(); }
+
+  Agent& agent_;
+  TrainingEnvironment& env_;
+  const TrainerOptions& options_;
+  const bool files_, selecting_;
+  const fs::path checkpoint_dir_, best_dir_, csv_path_, validation_csv_path_, training_csv_path_;
+  TrainingResult result_;
+  std::string csv_;
+  std::string validation_csv_ = "env_steps,episodes,validation_score,best\n";
+  // The training log, one row per quantity and logging interval (every eval_every_episodes
+  // training episodes): the tidy (step, tag, value) layout of scalar logs, for pandas or any plot.
+  std::string training_csv_ = "env_steps,episodes,name,value\n";
+  TrainingInterval interval_;
+  double elapsed_before_ = 0.0;
+  std::chrono::steady_clock::time_point started_;
+  std::vector<std::uint64_t> seeds_, held_out_;
+  std::optional<detail::ProgressBar> progress_;
+};
+
+// Whether --resume finds a checkpoint; a run stopped before its first one starts over.
+bool TrainingRun::checkpoint_to_resume() {
+  if (!files_) throw std::invalid_argument("--resume needs --out");
+  // A file system without an atomic exchange leaves DIR/checkpoint.old for a moment
+  // (publish_directory): a crash there still resumes from the previous checkpoint.
+  const fs::path old = checkpoint_dir_.string() + ".old";
+  if (!fs::exists(checkpoint_dir_) && fs::exists(old / "trainer.json"))
+    fs::rename(old, checkpoint_dir_);
+  if (fs::exists(checkpoint_dir_)) return true;
+  std::cerr << fmt::format(
+      "--resume: {} holds no checkpoint yet (the run stopped before its first one): "
+      "starting over\n",
+      options_.out_dir.string());
+  return false;
+}
+
+// The agent, counters, best snapshot and logs as they were at the checkpoint: rows logged after
+// it are cut, and the resumed run writes them again as the uninterrupted run did.
+void TrainingRun::resume() {
+  // The checkpoint is published whole, trainer.json included (save_to), so a folder without
+  // it was not written by this trainer.
+  const fs::path state_file = checkpoint_dir_ / "trainer.json";
+  const auto state = read_trainer_json(state_file);
+  agent_.load(checkpoint_dir_);
+  const std::string trained_on = trainer_field<std::string>(state, "env", state_file);
+  if (trained_on != env_.name())
+    throw std::invalid_argument(
+        fmt::format("--resume: the checkpoint was trained on {}, not {}", trained_on, env_.name()));
+  check_same_config(state, options_.run_info, checkpoint_dir_);
+  result_.env_steps = trainer_field<std::uint64_t>(state, "env_steps", state_file);
+  result_.episodes = trainer_field<std::uint64_t>(state, "episodes", state_file);
+  elapsed_before_ = state.value("elapsed_s", 0.0);
+  auto cut_log = [&](const fs::path& path, std::string& log) {
+    if (!fs::exists(path)) return;
+    log = rows_up_to(read_text(path), result_.env_steps);
+    write_file_atomically(path, log);
+  };
+  cut_log(csv_path_, csv_);
+  const fs::path best_json = best_dir_ / "trainer.json";
+  if (selecting_ && state.contains("best_at_env_steps")) {
+    // The best snapshot as of the checkpoint (DIR/best may hold a later one, which the resumed
+    // run reaches again and rewrites, as the uninterrupted run did).
+    result_.best_at_env_steps =
+        trainer_field<std::uint64_t>(state, "best_at_env_steps", state_file);
+    result_.best_validation_score =
+        state.contains("best_validation_score") && state.at("best_validation_score").is_null()
+            ? std::numeric_limits<double>::quiet_NaN()
+            : trainer_field<double>(state, "best_validation_score", state_file);
+  } else if (selecting_ && fs::exists(best_json)) {
+    const auto best = read_trainer_json(best_json);
+    try {
+      result_.best_validation_score = best.at("validation_score").get<double>();
+      result_.best_at_env_steps = best.at("env_steps").get<std::uint64_t>();
+    } catch (const nlohmann::json::exception& e) {
+      throw std::invalid_argument(best_json.string() + " is corrupt: " + e.what());
+    }
+  }
+  if (selecting_) cut_log(validation_csv_path_, validation_csv_);
+  if (state.contains("training_interval"))
+    interval_ = TrainingInterval::from_json(state.at("training_interval"), state_file);
+  cut_log(training_csv_path_, training_csv_);
+}
+
+void TrainingRun::start_fresh() {
+  if (!files_) return;
+  fs::create_directories(options_.out_dir);
+  // A fresh run must not leave another run's best snapshot beside its own checkpoint.
+  fs::remove_all(best_dir_);
+  fs::remove(validation_csv_path_);
+  fs::remove(training_csv_path_);
+}
+
+// The agent and its trainer.json are written into DIR.staging and published together: a crash
+// at any point leaves DIR the previous checkpoint, whole, or the new one.
+void TrainingRun::save_to(const fs::path& dir, const nlohmann::json& extra) {
+  if (!files_) return;
+  const fs::path staging = dir.string() + ".staging";
+  fs::remove_all(staging);
+  agent_.save(staging);
+  if (options_.on_checkpoint_stage) options_.on_checkpoint_stage("agent saved");
+  nlohmann::json state = options_.run_info;
+  state.update(nlohmann::json{{"env", env_.name()},
+                              {"scenario", options_.scenario_path},
+                              {"algorithm", agent_.algorithm()},
+                              {"seed", options_.seed},
+                              {"env_steps", result_.env_steps},
+                              {"episodes", result_.episodes},
+                              {"eval_seed_base", options_.eval_seed_base},
+                              {"elapsed_s", elapsed()}});
+  state["training_interval"] = interval_.to_json();
+  if (selecting_)
+    state.update(nlohmann::json{
+        {"best_at_env_steps", result_.best_at_env_steps},
+        {"best_validation_score", std::isnan(result_.best_validation_score)
+                                      ? nlohmann::json(nullptr)
+                                      : nlohmann::json(result_.best_validation_score)}});
+  state.update(extra);
+  write_file_atomically(staging / "trainer.json", state.dump(2) + "\n");
+  if (options_.on_checkpoint_stage) options_.on_checkpoint_stage("trainer.json written");
+  publish_directory(staging, dir);
+  if (options_.on_checkpoint_stage) options_.on_checkpoint_stage("published");
+}
+
+// An evaluation on the evaluation seeds at every weight of the sweep, logged; then, when
+// selecting, the validation score on held-out seeds.
+void TrainingRun::evaluate() {
+  std::vector<std::vector<double>> sweep = options_.eval_weights;
+  if (sweep.empty()) sweep.push_back({});
+  for (const auto& w : sweep) {
+    Evaluation e = evaluate_agent(agent_, env_, seeds_, w);
+    e.at_env_steps = result_.env_steps;
+    e.at_episodes = result_.episodes;
+    csv_ += csv_row(result_.env_steps, result_.episodes, e, elapsed());
+    const bool has_f = e.metric_means.size() >= 2;
+    progress_->set_evaluation(e.mean_scalarised_return,
+                              has_f ? e.metric_means[0] : std::numeric_limits<double>::quiet_NaN(),
+                              has_f ? e.metric_means[1] : std::numeric_limits<double>::quiet_NaN());
+    result_.evaluations.push_back(std::move(e));
+  }
+  if (files_) write_file_atomically(csv_path_, csv_);
+  if (selecting_) validate(sweep);
+}
+
+// The validation score (mean scalarised return on held-out seeds over the sweep); the best so far
+// is kept as DIR/best.
+void TrainingRun::validate(const std::vector<std::vector<double>>& sweep) {
+  double score = 0.0;
+  for (const auto& w : sweep) {
+    const Evaluation v = evaluate_agent(agent_, env_, held_out_, w);
+    score += scalarise(v.mean_reward_sum,
+                       options_.selection_weights.empty() ? v.weights : options_.selection_weights);
+  }
+  score /= double(sweep.size());
+  const bool best =
+      std::isnan(result_.best_validation_score) || score > result_.best_validation_score;
+  if (best) {
+    result_.best_validation_score = score;
+    result_.best_at_env_steps = result_.env_steps;
+    save_to(best_dir_,
+            {{"validation_score", score}, {"validation_episodes", options_.validation_episodes}});
+  }
+  validation_csv_ +=
+      fmt::format("{},{},{:.17g},{}\n", result_.env_steps, result_.episodes, score, int(best));
+  if (files_) write_file_atomically(validation_csv_path_, validation_csv_);
+}
+
+TrainingResult TrainingRun::run() {
+  if (options_.resume && checkpoint_to_resume())
+    resume();
+  else
+    start_fresh();
+  started_ = std::chrono::steady_clock::now();
+  seeds_ = evaluation_seeds(options_.eval_episodes, options_.eval_seed_base);
+  held_out_ = validation_seeds(options_.validation_episodes, options_.eval_seed_base);
+  progress_.emplace(options_.total_steps, result_.env_steps, options_.progress);
+
+  std::optional<StopSignalScope> signals;
+  if (options_.handle_signals) signals.emplace();
+  std::uint64_t last_checkpoint = result_.env_steps;
+  std::uint64_t last_evaluated_episode = result_.episodes;
+  auto should_stop = [&] {
+    progress_->update(result_.env_steps, result_.episodes);
+    return stopping() || result_.env_steps >= options_.total_steps;
+  };
+  while (result_.env_steps < options_.total_steps && !stopping()) {
+    const std::uint64_t seed = derive_seed(options_.seed, "train-episode", result_.episodes);
+    const EpisodeSummary episode =
+        run_agent_episode(agent_, env_, seed, true, &result_.env_steps, should_stop);
+    if (!episode.completed) break;
+    ++result_.episodes;
+    if (options_.on_episode) options_.on_episode(result_.episodes, result_.env_steps, episode);
+    interval_.add(episode, scalarise(episode.reward_sum, agent_.weights()));
+    if (result_.episodes % options_.eval_every_episodes == 0) {
+      training_csv_ += interval_.rows(result_.env_steps, result_.episodes);
+      if (files_) write_file_atomically(training_csv_path_, training_csv_);
+      evaluate();
+      last_evaluated_episode = result_.episodes;
+    }
+    if (result_.env_steps - last_checkpoint >= options_.checkpoint_every_steps) {
+      save();
+      last_checkpoint = result_.env_steps;
+    }
+    progress_->update(result_.env_steps, result_.episodes);
+  }
+  result_.interrupted = stopping();
+  if (!result_.interrupted && last_evaluated_episode != result_.episodes) evaluate();
+  save();
+  progress_->update(result_.env_steps, result_.episodes, true);
+  progress_->finish();
+  return std::move(result_);
+}
+
+}  // namespace
+
 TrainingResult train(Agent& agent, TrainingEnvironment& env, const TrainerOptions& options) {
   if (options.eval_every_episodes == 0 || options.eval_episodes == 0)
     throw std::invalid_argument("train: eval_every_episodes and eval_episodes must be > 0");
-  const bool files = !options.out_dir.empty();
-  const fs::path checkpoint_dir = options.out_dir / "checkpoint";
-  const fs::path csv_path = options.out_dir / "evaluations.csv";
-  const bool selecting = options.validation_episodes > 0;
-  const fs::path best_dir = options.out_dir / "best";
-  const fs::path validation_csv_path = options.out_dir / "validation.csv";
-  const fs::path training_csv_path = options.out_dir / "training.csv";
-  // The training log, one row per quantity and logging interval (every eval_every_episodes
-  // training episodes): the tidy (step, tag, value) layout of scalar logs, for pandas or any plot.
-  std::string training_csv = "env_steps,episodes,name,value\n";
-  TrainingResult result;
-  std::string csv = csv_header(env.reward_size(), env.metric_names());
-  std::string validation_csv = "env_steps,episodes,validation_score,best\n";
-  double elapsed_before = 0.0;
-  TrainingInterval interval;
-
-  bool resume = options.resume;
-  if (resume) {
-    if (!files) throw std::invalid_argument("--resume needs --out");
-    // A file system without an atomic exchange leaves DIR/checkpoint.old for a moment
-    // (publish_directory): a crash there still resumes from the previous checkpoint.
-    const fs::path old = checkpoint_dir.string() + ".old";
-    if (!fs::exists(checkpoint_dir) && fs::exists(old / "trainer.json"))
-      fs::rename(old, checkpoint_dir);
-    if (!fs::exists(checkpoint_dir)) {
-      std::cerr << fmt::format(
-          "--resume: {} holds no checkpoint yet (the run stopped before its first one): "
-          "starting over\n",
-          options.out_dir.string());
-      resume = false;
-    }
-  }
-  if (resume) {
-    // The checkpoint is published whole, trainer.json included (save_to), so a folder without
-    // it was not written by this trainer.
-    const auto state = read_trainer_json(checkpoint_dir / "trainer.json");
-    agent.load(checkpoint_dir);
-    const fs::path state_file = checkpoint_dir / "trainer.json";
-    const std::string trained_on = trainer_field<std::string>(state, "env", state_file);
-    if (trained_on != env.name())
-      throw std::invalid_argument(fmt::format("--resume: the checkpoint was trained on {}, not {}",
-                                              trained_on, env.name()));
-    check_same_config(state, options.run_info, checkpoint_dir);
-    result.env_steps = trainer_field<std::uint64_t>(state, "env_steps", state_file);
-    result.episodes = trainer_field<std::uint64_t>(state, "episodes", state_file);
-    elapsed_before = state.value("elapsed_s", 0.0);
-    // The logs as they were at the checkpoint: rows of evaluations after it are written again.
-    if (fs::exists(csv_path)) {
-      csv = rows_up_to(read_text(csv_path), result.env_steps);
-      write_file_atomically(csv_path, csv);
-    }
-    const fs::path best_json = best_dir / "trainer.json";
-    if (selecting && state.contains("best_at_env_steps")) {
-      // The best snapshot as of the checkpoint (DIR/best may hold a later one, which the resumed
-      // run reaches again and rewrites, as the uninterrupted run did).
-      result.best_at_env_steps =
-          trainer_field<std::uint64_t>(state, "best_at_env_steps", state_file);
-      result.best_validation_score =
-          state.contains("best_validation_score") && state.at("best_validation_score").is_null()
-              ? std::numeric_limits<double>::quiet_NaN()
-              : trainer_field<double>(state, "best_validation_score", state_file);
-    } else if (selecting && fs::exists(best_json)) {
-      const auto best = read_trainer_json(best_json);
-      try {
-        result.best_validation_score = best.at("validation_score").get<double>();
-        result.best_at_env_steps = best.at("env_steps").get<std::uint64_t>();
-      } catch (const nlohmann::json::exception& e) {
-        throw std::invalid_argument(best_json.string() + " is corrupt: " + e.what());
-      }
-    }
-    if (selecting && fs::exists(validation_csv_path)) {
-      validation_csv = rows_up_to(read_text(validation_csv_path), result.env_steps);
-      write_file_atomically(validation_csv_path, validation_csv);
-    }
-    if (state.contains("training_interval"))
-      interval = TrainingInterval::from_json(state.at("training_interval"), state_file);
-    if (fs::exists(training_csv_path)) {
-      training_csv = rows_up_to(read_text(training_csv_path), result.env_steps);
-      write_file_atomically(training_csv_path, training_csv);
-    }
-  } else if (files) {
-    fs::create_directories(options.out_dir);
-    // A fresh run must not leave another run's best snapshot beside its own checkpoint.
-    fs::remove_all(best_dir);
-    fs::remove(validation_csv_path);
-    fs::remove(training_csv_path);
-  }
-
-  const auto started = std::chrono::steady_clock::now();
-  auto elapsed = [&] {
-    return elapsed_before +
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  };
-  // The agent and its trainer.json are written into DIR.staging and published together: a crash
-  // at any point leaves DIR the previous checkpoint, whole, or the new one.
-  auto save_to = [&](const fs::path& dir, const nlohmann::json& extra) {
-    if (!files) return;
-    const fs::path staging = dir.string() + ".staging";
-    fs::remove_all(staging);
-    agent.save(staging);
-    if (options.on_checkpoint_stage) options.on_checkpoint_stage("agent saved");
-    nlohmann::json state = options.run_info;
-    state.update(nlohmann::json{{"env", env.name()},
-                                {"scenario", options.scenario_path},
-                                {"algorithm", agent.algorithm()},
-                                {"seed", options.seed},
-                                {"env_steps", result.env_steps},
-                                {"episodes", result.episodes},
-                                {"eval_seed_base", options.eval_seed_base},
-                                {"elapsed_s", elapsed()}});
-    state["training_interval"] = interval.to_json();
-    if (selecting)
-      state.update(nlohmann::json{
-          {"best_at_env_steps", result.best_at_env_steps},
-          {"best_validation_score", std::isnan(result.best_validation_score)
-                                        ? nlohmann::json(nullptr)
-                                        : nlohmann::json(result.best_validation_score)}});
-    state.update(extra);
-    write_file_atomically(staging / "trainer.json", state.dump(2) + "\n");
-    if (options.on_checkpoint_stage) options.on_checkpoint_stage("trainer.json written");
-    publish_directory(staging, dir);
-    if (options.on_checkpoint_stage) options.on_checkpoint_stage("published");
-  };
-  auto save = [&] { save_to(checkpoint_dir, nlohmann::json::object()); };
-  const std::vector<std::uint64_t> seeds =
-      evaluation_seeds(options.eval_episodes, options.eval_seed_base);
-  const std::vector<std::uint64_t> held_out =
-      validation_seeds(options.validation_episodes, options.eval_seed_base);
-  detail::ProgressBar progress(options.total_steps, result.env_steps, options.progress);
-  auto evaluate = [&] {
-    std::vector<std::vector<double>> sweep = options.eval_weights;
-    if (sweep.empty()) sweep.push_back({});
-    for (const auto& w : sweep) {
-      Evaluation e = evaluate_agent(agent, env, seeds, w);
-      e.at_env_steps = result.env_steps;
-      e.at_episodes = result.episodes;
-      csv += csv_row(result.env_steps, result.episodes, e, elapsed());
-      const bool has_f = e.metric_means.size() >= 2;
-      progress.set_evaluation(e.mean_scalarised_return,
-                              has_f ? e.metric_means[0] : std::numeric_limits<double>::quiet_NaN(),
-                              has_f ? e.metric_means[1] : std::numeric_limits<double>::quiet_NaN());
-      result.evaluations.push_back(std::move(e));
-    }
-    if (files) write_file_atomically(csv_path, csv);
-    if (!selecting) return;
-    double score = 0.0;
-    for (const auto& w : sweep) {
-      const Evaluation v = evaluate_agent(agent, env, held_out, w);
-      score += scalarise(v.mean_reward_sum,
-                         options.selection_weights.empty() ? v.weights : options.selection_weights);
-    }
-    score /= double(sweep.size());
-    const bool best =
-        std::isnan(result.best_validation_score) || score > result.best_validation_score;
-    if (best) {
-      result.best_validation_score = score;
-      result.best_at_env_steps = result.env_steps;
-      save_to(best_dir,
-              {{"validation_score", score}, {"validation_episodes", options.validation_episodes}});
-    }
-    validation_csv +=
-        fmt::format("{},{},{:.17g},{}\n", result.env_steps, result.episodes, score, int(best));
-    if (files) write_file_atomically(validation_csv_path, validation_csv);
-  };
-
-  std::optional<StopSignalScope> signals;
-  if (options.handle_signals) signals.emplace();
-  std::uint64_t last_checkpoint = result.env_steps;
-  std::uint64_t last_evaluated_episode = result.episodes;
-  auto stopping = [&] { return options.handle_signals && stop_requested().load(); };
-  auto should_stop = [&] {
-    progress.update(result.env_steps, result.episodes);
-    return stopping() || result.env_steps >= options.total_steps;
-  };
-  while (result.env_steps < options.total_steps && !stopping()) {
-    const std::uint64_t seed = derive_seed(options.seed, "train-episode", result.episodes);
-    const EpisodeSummary episode =
-        run_agent_episode(agent, env, seed, true, &result.env_steps, should_stop);
-    if (!episode.completed) break;
-    ++result.episodes;
-    if (options.on_episode) options.on_episode(result.episodes, result.env_steps, episode);
-    interval.add(episode, scalarise(episode.reward_sum, agent.weights()));
-    if (result.episodes % options.eval_every_episodes == 0) {
-      training_csv += interval.rows(result.env_steps, result.episodes);
-      if (files) write_file_atomically(training_csv_path, training_csv);
-      evaluate();
-      last_evaluated_episode = result.episodes;
-    }
-    if (result.env_steps - last_checkpoint >= options.checkpoint_every_steps) {
-      save();
-      last_checkpoint = result.env_steps;
-    }
-    progress.update(result.env_steps, result.episodes);
-  }
-  result.interrupted = stopping();
-  if (!result.interrupted && last_evaluated_episode != result.episodes) evaluate();
-  save();
-  progress.update(result.env_steps, result.episodes, true);
-  progress.finish();
-  return result;
+  return TrainingRun(agent, env, options).run();
 }
 
 }  // namespace ssmc::drl

@@ -56,6 +56,11 @@ struct SsmcStep : StepResult {
   SlotInfo info;
 };
 
+// Eq. 18 for one slot whose constraints, region flags and energy are filled in: (μ1 W_c R_SEC,
+// -μ2 E_U) with penalties that never pay (docs/model.md): factors < 1 on R1 and, on R2, a factor
+// > 1 on |E| so that a negative slot energy (descent, braking) is not rewarded either.
+std::array<double, 2> slot_reward(const RewardParameters& reward, const SlotInfo& info);
+
 // A UAV command decoded from an action block.
 struct UavCommand {
   Eigen::Vector3d displacement_m = Eigen::Vector3d::Zero();
@@ -96,6 +101,12 @@ class SsmcEnv {
 
  private:
   double previous_forward_speed_mps(std::size_t uav) const;
+  // The parts of step(), in the order they run: every UAV's move clipped to the region (C1-C3),
+  // its propulsion energy (Eq. 11) and transmit energy (C5), returning the transmit powers (W);
+  // the vessels' and satellite's positions and the distances; the rates and C6/C7 margins.
+  std::vector<double> move_uavs(std::span<const double> action, SlotInfo& info);
+  void record_geometry(SlotInfo& info) const;
+  void record_links(const SlotLinks<double>& links, SlotInfo& info) const;
   // Throw std::invalid_argument naming `caller`: before the first reset; for an action of the
   // wrong size or with a non-finite entry.
   void check_started(const char* caller) const;

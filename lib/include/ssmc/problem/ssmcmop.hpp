@@ -85,6 +85,13 @@ class Ssmcmop {
  private:
   EvaluationWithGradient evaluate_with_gradient_impl(std::span<const double> x,
                                                      bool gradient) const;
+  // The two halves of it, each writing its rows of `out` (and their Jacobians when `gradient`):
+  // f2 (Eq. 11 per slot, averaged) with the speed limits C2/C3 and the transmit energy C5; f1
+  // (Eq. 10, averaged) with the interference limits C6/C7 of each slot.
+  void add_motion_terms(std::span<const double> x, std::span<const SsmcmopSlot> per_slot,
+                        bool gradient, EvaluationWithGradient& out) const;
+  void add_radio_terms(std::span<const double> x, std::span<const SsmcmopSlot> per_slot,
+                       bool gradient, EvaluationWithGradient& out) const;
 
   Scenario scenario_;
   Realisation realisation_;
