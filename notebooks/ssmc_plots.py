@@ -142,7 +142,7 @@ class StoreError(Exception):
 
 @dataclass
 class Study:
-    """The finished runs of one experiment (`name` or `name:quick`) of the store."""
+    """The finished runs of one experiment (`name`, `name:paper` or `name:quick`) of the store."""
 
     store: "Store"
     name: str
@@ -239,11 +239,12 @@ class Store:
             "ORDER BY e.experiment", self.connection)
 
     def study(self, name: str, quiet: bool = False) -> Study | None:
-        """The full variant of the study when it has finished runs, else its quick variant;
-        None, with one printed message naming the sweep command, when neither has any."""
+        """The study's paper variant when it has finished runs, else its full variant, else its
+        quick variant; None, with one printed message naming the sweep command, when none has
+        any."""
         experiments = self.experiments()
         chosen = None
-        for experiment in (name, f"{name}:quick"):
+        for experiment in (f"{name}:paper", name, f"{name}:quick"):
             row = experiments[experiments.experiment == experiment]
             if len(row) and int(row.done.iloc[0]) > 0:
                 chosen = row.iloc[0]
@@ -254,7 +255,8 @@ class Store:
                 why = ("is not in" if known.empty else "has no finished runs in")
                 print(f"Study '{name}' {why} {self.path}: nothing to draw. Produce it with\n"
                       f"    {sweep_command(name, self.path)}\n"
-                      f"(drop --quick for the full study), then run this notebook again.")
+                      f"(--variant paper instead of --quick for the reproduction's budget), then run this "
+                      f"notebook again.")
             return None
         experiment = chosen.experiment
         runs = pd.read_sql_query(

@@ -116,7 +116,8 @@ std::string hash_text(std::string_view text) {
 std::vector<Cell> expand_cells(const Study& study, std::vector<std::string>* skipped) {
   const std::string source = study.experiment();
   check_budget(study.budget, source + ": budget");
-  check_budget(study.quick_budget, source + ": quick.budget");
+  check_budget(study.variant_budget,
+               fmt::format("{}: {}.budget", source, variant_name(study.variant)));
 
   struct Variant {
     const SolverSpec* spec;
@@ -143,8 +144,8 @@ std::vector<Cell> expand_cells(const Study& study, std::vector<std::string>* ski
       nlohmann::json options = nlohmann::json::object();
       merge(options, study.budget, kind, false, where);
       merge(options, spec.options, kind, true, where);
-      merge(options, study.quick_budget, kind, false, where);
-      merge(options, spec.quick_options, kind, true, where);
+      merge(options, study.variant_budget, kind, false, where);
+      merge(options, spec.variant_options, kind, true, where);
       merge(options, point, kind, true, where);
       variants.push_back({&spec, variant_label(spec, point), std::move(options)});
     }

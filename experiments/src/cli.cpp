@@ -28,15 +28,25 @@ struct SweepArguments {
   std::string database = "results.db";
   std::size_t jobs = 0;
   bool quick = false;
+  std::string variant = "full";
   bool status = false;
   bool mpi = false;
   bool silent = false;
 };
 
+// --variant, with --quick as its shorthand for the quick variant.
+StudyVariant chosen_variant(const SweepArguments& a) {
+  const StudyVariant v = parse_variant(a.variant, "--variant");
+  if (a.quick && v != StudyVariant::full && v != StudyVariant::quick)
+    throw std::invalid_argument(
+        fmt::format("--quick and --variant {}: choose one variant", a.variant));
+  return a.quick ? StudyVariant::quick : v;
+}
+
 void print_status(const SweepArguments& a) {
   ResultStore store = ResultStore::open_existing(a.database);
   if (!a.study_file.empty()) {
-    const Study study = load_study(a.study_file, a.quick);
+    const Study study = load_study(a.study_file, chosen_variant(a));
     const auto cells = expand_cells(study);
     const auto done = store.done_keys(study.experiment());
     std::size_t finished = 0;
@@ -59,12 +69,13 @@ void run_sweep_command(const SweepArguments& a) {
   SweepOptions options;
   options.jobs = a.jobs;
   options.log = a.silent ? nullptr : &std::cerr;
+  const StudyVariant variant = chosen_variant(a);
   SweepSummary summary;
   bool root = true;
   if (a.mpi || launched_under_mpi()) {
-    summary = run_sweep_mpi(a.study_file, a.quick, a.database, options, root);
+    summary = run_sweep_mpi(a.study_file, variant, a.database, options, root);
   } else {
-    summary = run_sweep(load_study(a.study_file, a.quick), a.database, options);
+    summary = run_sweep(load_study(a.study_file, variant), a.database, options);
   }
   if (!root) return;
   std::cout << fmt::format(
@@ -235,7 +246,12 @@ void add_cli(CLI::App& app) {
   sweep->add_option("--db", args->database, "SQLite result database (created if missing)")
       ->capture_default_str();
   sweep->add_option("--jobs,-j", args->jobs, "Worker threads (default: the number of cores)");
-  sweep->add_flag("--quick", args->quick, "Run the study's quick variant");
+  sweep
+      ->add_option("--variant", args->variant,
+                   "Study variant: full (the file's tables), quick (minutes) or paper (the "
+                   "reproduction's budget)")
+      ->capture_default_str();
+  sweep->add_flag("--quick", args->quick, "Run the study's quick variant (--variant quick)");
   sweep->add_flag("--status", args->status, "Show progress instead of running");
   sweep->add_flag("--mpi", args->mpi,
                   "Distribute over MPI ranks (automatic under mpirun); rank 0 owns the database");

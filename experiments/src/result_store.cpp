@@ -367,7 +367,7 @@ void ResultStore::write_experiment(const Study& study, std::size_t run_count) {
       "UPDATE SET description = ?4, definition = ?5, run_count = ?6, registered_at = ?7");
   st.bind(1, study.experiment())
       .bind(2, study.name)
-      .bind(3, std::string_view(study.quick ? "quick" : "full"))
+      .bind(3, variant_name(study.variant))
       .bind(4, study.description)
       .bind(5, study.source_text)
       .bind(6, static_cast<std::int64_t>(run_count))

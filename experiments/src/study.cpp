@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <toml++/toml.h>
+#include <algorithm>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -88,7 +89,7 @@ void replace_axes(std::vector<GridAxis>& axes, const std::vector<GridAxis>& repl
   for (const auto& r : replacements) {
     auto it = std::find_if(axes.begin(), axes.end(), [&](const auto& a) { return a.key == r.key; });
     if (it == axes.end())
-      fail(source, where + "." + r.key, "the quick variant may only shorten axes of the full grid");
+      fail(source, where + "." + r.key, "a variant may only replace axes of the full grid");
     it->values = r.values;
   }
 }
@@ -115,26 +116,23 @@ Scenario apply_assignment(const Scenario& base, const nlohmann::json& assignment
   return scenario;
 }
 
-Study parse_study(const std::string& text, const std::string& source, bool quick,
-                  const std::filesystem::path& base_dir) {
-  toml::table root;
-  try {
-    root = toml::parse(checked_toml(text, source), source);
-  } catch (const toml::parse_error& e) {
-    throw std::invalid_argument(fmt::format("{}: line {}: not valid TOML: {}", source,
-                                            e.source().begin.line, e.description()));
-  }
-  static const std::set<std::string> known{"name",     "description", "scenario_file",
-                                           "scenario", "grid",        "solver",
-                                           "seeds",    "budget",      "quick"};
+namespace {
+
+constexpr StudyVariant kVariants[] = {StudyVariant::quick, StudyVariant::paper};
+
+void check_top_level_keys(const toml::table& root, const std::string& source) {
+  static const std::set<std::string> known{"name",  "description", "scenario_file", "scenario",
+                                           "grid",  "solver",      "seeds",         "budget",
+                                           "quick", "paper"};
   for (auto&& [key, node] : root)
     if (!known.count(std::string(key.str())))
       fail(source, std::string(key.str()),
            fmt::format("unknown key; known keys are {}", fmt::join(known, ", ")));
+}
 
-  Study study;
-  study.quick = quick;
-  study.source_text = text;
+// name, description, the base scenario with its overrides, the grid, the seeds and the budget.
+void read_header(const toml::table& root, const std::string& source,
+                 const std::filesystem::path& base_dir, Study& study) {
   study.name = read_string(root, "name", source, "");
   if (study.name.empty() || study.name.find_first_of(" :/\\") != std::string::npos)
     fail(source, "name",
@@ -164,118 +162,179 @@ Study parse_study(const std::string& text, const std::string& source, bool quick
     if (!b->is_table()) fail(source, "budget", "expected a table");
     study.budget = to_json(*b);
   }
+}
+
+// The k-th [[solver]] table; `labels` collects the labels so far (each must be unique).
+SolverSpec read_solver(const toml::table& t, std::size_t k, const std::string& source,
+                       std::set<std::string>& labels) {
+  const std::string where = fmt::format("solver[{}].", k);
+  for (auto&& [key, node] : t) {
+    const std::string name(key.str());
+    if (name != "kind" && name != "name" && name != "label" && name != "options" && name != "grid")
+      fail(source, where + name, "unknown key; known keys are kind, name, label, options, grid");
+  }
+  SolverSpec spec;
+  spec.kind = read_string(t, "kind", source, where);
+  spec.name = read_string(t, "name", source, where);
+  spec.label = t.contains("label") ? read_string(t, "label", source, where) : spec.name;
+  if (spec.label.empty() || spec.label.find_first_of(" [],=") != std::string::npos)
+    fail(source, where + "label",
+         fmt::format("'{}' must be non-empty without spaces, brackets, commas or '='", spec.label));
+  if (!labels.insert(spec.label).second)
+    fail(source, where + "label",
+         fmt::format("'{}' is used twice; give each [[solver]] its own label", spec.label));
+  spec.options = nlohmann::json::object();
+  spec.variant_options = nlohmann::json::object();
+  if (const auto* options = t.get("options")) {
+    if (!options->is_table()) fail(source, where + "options", "expected a table");
+    spec.options = to_json(*options);
+  }
+  if (const auto* grid = t.get("grid")) {
+    if (!grid->is_table()) fail(source, where + "grid", "expected a table of axes");
+    collect_axes(*grid->as_table(), "", where + "grid", source, spec.grid);
+  }
+  return spec;
+}
+
+// The solver of `label`, or a failure naming `key` with `rule`.
+SolverSpec& solver_of_label(Study& study, std::string_view label, const std::string& source,
+                            const std::string& key, const std::string& rule) {
+  auto it = std::find_if(study.solvers.begin(), study.solvers.end(),
+                         [&](const auto& s) { return s.label == label; });
+  if (it == study.solvers.end()) fail(source, key, rule);
+  return *it;
+}
+
+// The variant's table (e.g. [quick]) over the full study: its seeds, budget, grid values, solver
+// list, per-label options and per-label option axes.
+void apply_variant(const toml::table& table, const std::string& variant, const std::string& source,
+                   Study& study) {
+  for (auto&& [key, node] : table) {
+    const std::string name(key.str());
+    const std::string at = variant + "." + name;
+    if (name == "seeds") {
+      study.seeds = read_seeds(node, source, at);
+    } else if (name == "budget") {
+      if (!node.is_table()) fail(source, at, "expected a table");
+      study.variant_budget = to_json(node);
+    } else if (name == "grid") {
+      if (!node.is_table()) fail(source, at, "expected a table of axes");
+      std::vector<GridAxis> axes;
+      collect_axes(*node.as_table(), "", at, source, axes);
+      replace_axes(study.grid, axes, source, at);
+    } else if (name == "solvers") {
+      const auto* array = node.as_array();
+      if (!array || array->empty()) fail(source, at, "expected a list of labels");
+      std::vector<SolverSpec> kept;
+      for (auto&& element : *array) {
+        const auto label = element.value<std::string>();
+        kept.push_back(solver_of_label(study, label ? *label : std::string(), source, at,
+                                       "every entry must be the label of a [[solver]]"));
+      }
+      study.solvers = std::move(kept);
+    } else if (name == "options" || name == "solver_grid") {
+      if (!node.is_table()) fail(source, at, "expected a table per solver label");
+      for (auto&& entry : *node.as_table()) {
+        const std::string label(entry.first.str());
+        const std::string key = fmt::format("{}.{}", at, label);
+        const bool options = name == "options";
+        SolverSpec& spec =
+            solver_of_label(study, label, source, key,
+                            options ? "expected a table of options of a [[solver]] label"
+                                    : "expected a table of option axes of a [[solver]] label");
+        if (!entry.second.is_table())
+          fail(source, key,
+               options ? "expected a table of options of a [[solver]] label"
+                       : "expected a table of option axes of a [[solver]] label");
+        if (options) {
+          merge_into(spec.variant_options, to_json(entry.second));
+        } else {
+          std::vector<GridAxis> axes;
+          collect_axes(*entry.second.as_table(), "", at, source, axes);
+          replace_axes(spec.grid, axes, source, key);
+        }
+      }
+    } else {
+      fail(source, at,
+           "unknown key; known keys are seeds, budget, grid, solvers, options, solver_grid");
+    }
+  }
+}
+
+}  // namespace
+
+std::string_view variant_name(StudyVariant variant) {
+  switch (variant) {
+    case StudyVariant::full:
+      return "full";
+    case StudyVariant::quick:
+      return "quick";
+    case StudyVariant::paper:
+      return "paper";
+  }
+  return "full";
+}
+
+StudyVariant parse_variant(std::string_view name, std::string_view where) {
+  for (StudyVariant v : {StudyVariant::full, StudyVariant::quick, StudyVariant::paper})
+    if (name == variant_name(v)) return v;
+  throw std::invalid_argument(
+      fmt::format("{}: '{}' is not a study variant; expected full, quick or paper", where, name));
+}
+
+Study parse_study(const std::string& text, const std::string& source, StudyVariant variant,
+                  const std::filesystem::path& base_dir) {
+  toml::table root;
+  try {
+    root = toml::parse(checked_toml(text, source), source);
+  } catch (const toml::parse_error& e) {
+    throw std::invalid_argument(fmt::format("{}: line {}: not valid TOML: {}", source,
+                                            e.source().begin.line, e.description()));
+  }
+  check_top_level_keys(root, source);
+  Study study;
+  study.variant = variant;
+  study.source_text = text;
+  read_header(root, source, base_dir, study);
 
   const auto* solvers = root.get("solver");
   if (!solvers || !solvers->is_array_of_tables() || solvers->as_array()->empty())
     fail(source, "solver", "at least one [[solver]] table is required");
   std::set<std::string> labels;
-  for (std::size_t k = 0; k < solvers->as_array()->size(); ++k) {
-    const auto& t = *solvers->as_array()->get(k)->as_table();
-    const std::string where = fmt::format("solver[{}].", k);
-    for (auto&& [key, node] : t) {
-      const std::string name(key.str());
-      if (name != "kind" && name != "name" && name != "label" && name != "options" &&
-          name != "grid")
-        fail(source, where + name, "unknown key; known keys are kind, name, label, options, grid");
-    }
-    SolverSpec spec;
-    spec.kind = read_string(t, "kind", source, where);
-    spec.name = read_string(t, "name", source, where);
-    spec.label = t.contains("label") ? read_string(t, "label", source, where) : spec.name;
-    if (spec.label.empty() || spec.label.find_first_of(" [],=") != std::string::npos)
-      fail(source, where + "label",
-           fmt::format("'{}' must be non-empty without spaces, brackets, commas or '='",
-                       spec.label));
-    if (!labels.insert(spec.label).second)
-      fail(source, where + "label",
-           fmt::format("'{}' is used twice; give each [[solver]] its own label", spec.label));
-    spec.options = nlohmann::json::object();
-    spec.quick_options = nlohmann::json::object();
-    if (const auto* options = t.get("options")) {
-      if (!options->is_table()) fail(source, where + "options", "expected a table");
-      spec.options = to_json(*options);
-    }
-    if (const auto* grid = t.get("grid")) {
-      if (!grid->is_table()) fail(source, where + "grid", "expected a table of axes");
-      collect_axes(*grid->as_table(), "", where + "grid", source, spec.grid);
-    }
-    study.solvers.push_back(std::move(spec));
-  }
+  for (std::size_t k = 0; k < solvers->as_array()->size(); ++k)
+    study.solvers.push_back(
+        read_solver(*solvers->as_array()->get(k)->as_table(), k, source, labels));
 
-  if (const auto* q = root.get("quick"); q && quick) {
-    if (!q->is_table()) fail(source, "quick", "expected a table");
-    const auto& qt = *q->as_table();
-    for (auto&& [key, node] : qt) {
-      const std::string name(key.str());
-      if (name == "seeds") {
-        study.seeds = read_seeds(node, source, "quick.seeds");
-      } else if (name == "budget") {
-        if (!node.is_table()) fail(source, "quick.budget", "expected a table");
-        study.quick_budget = to_json(node);
-      } else if (name == "grid") {
-        if (!node.is_table()) fail(source, "quick.grid", "expected a table of axes");
-        std::vector<GridAxis> axes;
-        collect_axes(*node.as_table(), "", "quick.grid", source, axes);
-        replace_axes(study.grid, axes, source, "quick.grid");
-      } else if (name == "solvers") {
-        const auto* array = node.as_array();
-        if (!array || array->empty()) fail(source, "quick.solvers", "expected a list of labels");
-        std::vector<SolverSpec> kept;
-        for (auto&& element : *array) {
-          const auto label = element.value<std::string>();
-          auto it = std::find_if(study.solvers.begin(), study.solvers.end(),
-                                 [&](const auto& s) { return label && s.label == *label; });
-          if (!label || it == study.solvers.end())
-            fail(source, "quick.solvers", "every entry must be the label of a [[solver]]");
-          kept.push_back(*it);
-        }
-        study.solvers = std::move(kept);
-      } else if (name == "options") {
-        if (!node.is_table()) fail(source, "quick.options", "expected a table per solver label");
-        for (auto&& entry : *node.as_table()) {
-          // Not a structured binding: clang before 16 refuses one captured by a lambda (P1091R3).
-          const toml::key& label = entry.first;
-          const toml::node& values = entry.second;
-          auto it = std::find_if(study.solvers.begin(), study.solvers.end(),
-                                 [&](const auto& s) { return s.label == label.str(); });
-          if (it == study.solvers.end() || !values.is_table())
-            fail(source, fmt::format("quick.options.{}", label.str()),
-                 "expected a table of options of a [[solver]] label");
-          merge_into(it->quick_options, to_json(values));
-        }
-      } else if (name == "solver_grid") {
-        if (!node.is_table()) fail(source, "quick.solver_grid", "expected a table per label");
-        for (auto&& entry : *node.as_table()) {
-          // Not a structured binding: clang before 16 refuses one captured by a lambda (P1091R3).
-          const toml::key& label = entry.first;
-          const toml::node& values = entry.second;
-          auto it = std::find_if(study.solvers.begin(), study.solvers.end(),
-                                 [&](const auto& s) { return s.label == label.str(); });
-          if (it == study.solvers.end() || !values.is_table())
-            fail(source, fmt::format("quick.solver_grid.{}", label.str()),
-                 "expected a table of option axes of a [[solver]] label");
-          std::vector<GridAxis> axes;
-          collect_axes(*values.as_table(), "", "quick.solver_grid", source, axes);
-          replace_axes(it->grid, axes, source, fmt::format("quick.solver_grid.{}", label.str()));
-        }
-      } else {
-        fail(source, "quick." + name,
-             "unknown key; known keys are seeds, budget, grid, solvers, options, solver_grid");
-      }
+  // The chosen variant's table is applied; every other one present is applied to a copy and
+  // dropped, so that a mistake in [paper] is reported by a run of the full study too.
+  for (StudyVariant v : kVariants) {
+    const std::string name(variant_name(v));
+    const auto* table = root.get(name);
+    if (!table) {
+      if (v == variant)
+        fail(source, name,
+             fmt::format("this study has no [{}] table, so it has no {} variant", name, name));
+      continue;
     }
-  } else if (quick && !q) {
-    fail(source, "quick", "this study has no [quick] table, so it has no quick variant");
+    if (!table->is_table()) fail(source, name, "expected a table");
+    if (v != variant) {
+      Study scratch = study;
+      apply_variant(*table->as_table(), name, source, scratch);
+    }
   }
+  if (variant != StudyVariant::full)
+    apply_variant(*root.get(std::string(variant_name(variant)))->as_table(),
+                  std::string(variant_name(variant)), source, study);
   return study;
 }
 
-Study load_study(const std::filesystem::path& path, bool quick) {
+Study load_study(const std::filesystem::path& path, StudyVariant variant) {
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw std::invalid_argument(fmt::format("{}: cannot read the study file", path.string()));
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_study(text.str(), path.string(), quick, path.parent_path());
+  return parse_study(text.str(), path.string(), variant, path.parent_path());
 }
 
 }  // namespace ssmc::experiments

@@ -174,190 +174,246 @@ bool mpi_available() {
   return true;
 }
 
-SweepSummary run_sweep_mpi(const std::filesystem::path& study_file, bool quick,
-                           const std::filesystem::path& database, const SweepOptions& options,
-                           bool& is_root) {
-  MpiSession mpi;
-  is_root = mpi.rank() == 0;
-  // Rank 0 reads the file; a failure there is sent as an empty study so every rank stops.
+namespace {
+
+// The study every rank expands: rank 0 reads the file and sends its text, so that all ranks hold
+// the same cell list; a failure to read is sent instead, so every rank stops with it.
+Study broadcast_study(const std::filesystem::path& study_file, StudyVariant variant, int rank) {
   std::string text, base_dir = study_file.parent_path().string(), error;
-  if (is_root) {
+  if (rank == 0) {
     try {
       text = read_text(study_file);
     } catch (const std::exception& e) {
       error = e.what();
     }
   }
-  broadcast(error, mpi.rank());
+  broadcast(error, rank);
   if (!error.empty()) throw std::invalid_argument(error);
-  broadcast(text, mpi.rank());
-  broadcast(base_dir, mpi.rank());
-  const Study study = parse_study(text, study_file.string(), quick, base_dir);
-  std::vector<std::string> skipped;
-  const std::vector<Cell> cells = expand_cells(study, &skipped);
-  const auto start = std::chrono::steady_clock::now();
+  broadcast(text, rank);
+  broadcast(base_dir, rank);
+  return parse_study(text, study_file.string(), variant, base_dir);
+}
+
+// The one message a worker sends per cell: which cell, its run record and its result.
+struct FinishedCell {
+  std::size_t index = 0;
+  RunRecord record;
+  std::optional<CellResult> result;
+};
+
+nlohmann::json to_json(const FinishedCell& f) {
+  const RunRecord& r = f.record;
+  return {{"index", f.index},
+          {"done", r.done},
+          {"error", r.error},
+          {"started_at", r.started_at},
+          {"finished_at", r.finished_at},
+          {"wall_s", r.wall_s},
+          {"host", r.host},
+          {"worker", r.worker},
+          {"result", f.result ? to_json(*f.result) : nlohmann::json(nullptr)}};
+}
+
+FinishedCell finished_cell_from_json(const nlohmann::json& m) {
+  FinishedCell f;
+  f.index = m.at("index").get<std::size_t>();
+  f.record = RunRecord{m.at("done").get<bool>(),
+                       m.at("error").get<std::string>(),
+                       m.at("started_at").get<std::string>(),
+                       m.at("finished_at").get<std::string>(),
+                       m.at("wall_s").get<double>(),
+                       m.at("host").get<std::string>(),
+                       m.at("worker").get<std::string>()};
+  if (!m.at("result").is_null()) f.result = cell_result_from_json(m.at("result"));
+  return f;
+}
+
+// Ranks 1..N-1: ask for a cell, run it, send it back, until rank 0 answers -1.
+SweepSummary run_remote_worker(const std::vector<Cell>& cells, int rank) {
   SweepSummary summary;
   summary.cells = cells.size();
+  send_text("", 0, tag_result);
+  const std::string worker = fmt::format("rank {}", rank);
+  while (true) {
+    long long index = -1;
+    check(MPI_Recv(&index, 1, MPI_LONG_LONG, 0, tag_work, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
+          "receive");
+    if (index < 0) break;
+    const auto k = static_cast<std::size_t>(index);
+    detail::Execution e = detail::execute(cells.at(k), worker);
+    (e.record.done ? summary.done : summary.failed)++;
+    send_text(to_json(FinishedCell{k, e.record, e.result}).dump(), 0, tag_result);
+  }
+  return summary;
+}
 
-  if (!is_root) {
-    send_text("", 0, tag_result);
-    const std::string worker = fmt::format("rank {}", mpi.rank());
-    while (true) {
-      long long index = -1;
-      check(MPI_Recv(&index, 1, MPI_LONG_LONG, 0, tag_work, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
-            "receive");
-      if (index < 0) break;
-      const Cell& cell = cells.at(static_cast<std::size_t>(index));
-      detail::Execution e = detail::execute(cell, worker);
-      (e.record.done ? summary.done : summary.failed)++;
-      nlohmann::json message{{"index", index},
-                             {"done", e.record.done},
-                             {"error", e.record.error},
-                             {"started_at", e.record.started_at},
-                             {"finished_at", e.record.finished_at},
-                             {"wall_s", e.record.wall_s},
-                             {"host", e.record.host},
-                             {"worker", e.record.worker},
-                             {"result", e.result ? to_json(*e.result) : nlohmann::json(nullptr)}};
-      send_text(message.dump(), 0, tag_result);
+// Rank 0: owns the store, hands out the pending cells one at a time to the remote ranks and to its
+// own LocalWorker, and commits every result as it arrives.
+class Coordinator {
+ public:
+  Coordinator(const Study& study, const std::vector<Cell>& cells, ResultStore& store,
+              const SweepOptions& options, int ranks)
+      : cells_(cells), store_(store), options_(options), active_(ranks - 1) {
+    summary_.cells = cells.size();
+    store.register_experiment(study, cells.size());
+    const auto done = store.done_keys(study.experiment());
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      if (done.count(cells[k].key))
+        ++summary_.already_done;
+      else
+        pending_.push_back(k);
     }
-    return summary;
-  }
-
-  if (options.log)
-    for (const auto& line : skipped) *options.log << line << "\n";
-  ResultStore store = ResultStore::open_or_create(database);
-  store.register_experiment(study, cells.size());
-  const auto done = store.done_keys(study.experiment());
-  std::vector<std::size_t> pending;
-  for (std::size_t k = 0; k < cells.size(); ++k) {
-    if (done.count(cells[k].key))
-      ++summary.already_done;
-    else
-      pending.push_back(k);
-  }
-  if (options.log)
-    *options.log << fmt::format(
-        "{}: {} cells, {} done before, {} to run on {} MPI rank(s), rank 0 included\n",
-        study.experiment(), cells.size(), summary.already_done, pending.size(), mpi.size());
-
-  std::size_t next = 0, committed = 0;
-  int active = mpi.size() - 1;  // remote workers still to be told to stop
-  std::exception_ptr failure;
-  std::size_t not_stored = 0;
-  auto store_result = [&](const Cell& cell, const RunRecord& record, const CellResult* result) {
-    const bool stored = store.commit(cell, result, record);
-    if (!stored)
-      ++summary.done_elsewhere;
-    else
-      (record.done ? summary.done : summary.failed)++;
-    ++committed;
-    if (options.log) {
+    if (options.log)
       *options.log << fmt::format(
-          "[{}/{}] {} {} ({}; {})\n", summary.already_done + committed, cells.size(),
-          detail::describe(cell),
-          !stored       ? "done by another sweep"
-          : record.done ? fmt::format("done in {:.2f} s", record.wall_s)
-                        : "FAILED: " + record.error,
-          record.worker,
-          detail::progress_note(
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
-              committed, pending.size() - committed));
-      options.log->flush();
-    }
-  };
-  auto store_message = [&](const std::string& text_in) {
-    const auto message = nlohmann::json::parse(text_in);
-    const Cell& cell = cells.at(message.at("index").get<std::size_t>());
-    RunRecord record{message.at("done").get<bool>(),
-                     message.at("error").get<std::string>(),
-                     message.at("started_at").get<std::string>(),
-                     message.at("finished_at").get<std::string>(),
-                     message.at("wall_s").get<double>(),
-                     message.at("host").get<std::string>(),
-                     message.at("worker").get<std::string>()};
-    std::optional<CellResult> result;
-    if (!message.at("result").is_null()) result = cell_result_from_json(message.at("result"));
-    store_result(cell, record, result ? &*result : nullptr);
-  };
-  // Every result goes through here: stored unless a commit failed before, then the next cell (or
-  // -1: stop). A failed commit (disk full, read-only, ...) stops the sweep: every worker gets the
-  // stop with its next request instead of another cell, and the results still arriving are dropped.
-  auto handle = [&](const std::function<void()>& store_it, bool has_result) -> long long {
-    if (failure) {
-      if (has_result) ++not_stored;
-      return -1;
-    }
-    try {
-      if (has_result) store_it();
-      // Skip cells another sweep finished meanwhile; the root owns the store, so it asks.
-      while (next < pending.size() && store.is_done(cells[pending[next]].key)) {
-        ++next;
-        ++summary.done_elsewhere;
-      }
-      if (next < pending.size()) return static_cast<long long>(pending[next++]);
-    } catch (const std::exception& e) {
-      failure = std::current_exception();
-      if (has_result) ++not_stored;
-      if (options.log) {
-        *options.log << fmt::format(
-            "sweep stopping: {}; no worker gets another cell, waiting for those running\n",
-            e.what());
-        options.log->flush();
-      }
-    }
-    return -1;
-  };
+          "{}: {} cells, {} done before, {} to run on {} MPI rank(s), rank 0 included\n",
+          study.experiment(), cells.size(), summary_.already_done, pending_.size(), ranks);
+  }
 
-  std::optional<LocalWorker> local;
-  local.emplace(cells, "rank 0");
-  auto on_local = [&](std::pair<std::size_t, detail::Execution>& f) {
-    auto& [index, e] = f;
-    const long long again = handle(
-        [&] { store_result(cells.at(index), e.record, e.result ? &*e.result : nullptr); }, true);
-    if (again >= 0) local->start(static_cast<std::size_t>(again));
-  };
+  SweepSummary run();
+
+ private:
+  void store_result(const Cell& cell, const RunRecord& record, const CellResult* result);
+  long long handle(const std::function<void()>& store_it, bool has_result);
+  void on_local(std::pair<std::size_t, detail::Execution>& finished);
+  bool poll_remote();
+
+  const std::vector<Cell>& cells_;
+  ResultStore& store_;
+  const SweepOptions& options_;
+  const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  SweepSummary summary_;
+  std::vector<std::size_t> pending_;
+  std::size_t next_ = 0, committed_ = 0, not_stored_ = 0;
+  int active_;  // remote workers still to be told to stop
+  std::exception_ptr failure_;
+  std::optional<LocalWorker> local_;
+};
+
+void Coordinator::store_result(const Cell& cell, const RunRecord& record,
+                               const CellResult* result) {
+  const bool stored = store_.commit(cell, result, record);
+  if (!stored)
+    ++summary_.done_elsewhere;
+  else
+    (record.done ? summary_.done : summary_.failed)++;
+  ++committed_;
+  if (!options_.log) return;
+  *options_.log << fmt::format(
+      "[{}/{}] {} {} ({}; {})\n", summary_.already_done + committed_, cells_.size(),
+      detail::describe(cell),
+      !stored       ? "done by another sweep"
+      : record.done ? fmt::format("done in {:.2f} s", record.wall_s)
+                    : "FAILED: " + record.error,
+      record.worker,
+      detail::progress_note(
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(),
+          committed_, pending_.size() - committed_));
+  options_.log->flush();
+}
+
+// Every result goes through here: stored unless a commit failed before, then the next cell (or
+// -1: stop). A failed commit (disk full, read-only, ...) stops the sweep: every worker gets the
+// stop with its next request instead of another cell, and the results still arriving are dropped.
+long long Coordinator::handle(const std::function<void()>& store_it, bool has_result) {
+  if (failure_) {
+    if (has_result) ++not_stored_;
+    return -1;
+  }
+  try {
+    if (has_result) store_it();
+    // Skip cells another sweep finished meanwhile; the root owns the store, so it asks.
+    while (next_ < pending_.size() && store_.is_done(cells_[pending_[next_]].key)) {
+      ++next_;
+      ++summary_.done_elsewhere;
+    }
+    if (next_ < pending_.size()) return static_cast<long long>(pending_[next_++]);
+  } catch (const std::exception& e) {
+    failure_ = std::current_exception();
+    if (has_result) ++not_stored_;
+    if (options_.log) {
+      *options_.log << fmt::format(
+          "sweep stopping: {}; no worker gets another cell, waiting for those running\n", e.what());
+      options_.log->flush();
+    }
+  }
+  return -1;
+}
+
+void Coordinator::on_local(std::pair<std::size_t, detail::Execution>& finished) {
+  auto& [index, e] = finished;
+  const long long again = handle(
+      [&] { store_result(cells_.at(index), e.record, e.result ? &*e.result : nullptr); }, true);
+  if (again >= 0) local_->start(static_cast<std::size_t>(again));
+}
+
+// One remote request, if one is waiting: its result stored, the next cell (or -1) sent back.
+bool Coordinator::poll_remote() {
+  int flag = 0;
+  MPI_Status status;
+  check(MPI_Iprobe(MPI_ANY_SOURCE, tag_result, MPI_COMM_WORLD, &flag, &status), "probe");
+  if (!flag) return false;
+  int from = 0;
+  const std::string text = receive_text(from, tag_result);
+  const long long index = handle(
+      [&] {
+        const FinishedCell f = finished_cell_from_json(nlohmann::json::parse(text));
+        store_result(cells_.at(f.index), f.record, f.result ? &*f.result : nullptr);
+      },
+      !text.empty());
+  check(MPI_Send(&index, 1, MPI_LONG_LONG, from, tag_work, MPI_COMM_WORLD), "send");
+  if (index < 0) --active_;
+  return true;
+}
+
+SweepSummary Coordinator::run() {
+  local_.emplace(cells_, "rank 0");
   if (const long long first = handle({}, false); first >= 0)
-    local->start(static_cast<std::size_t>(first));
+    local_->start(static_cast<std::size_t>(first));
   // Between polls the coordinator sleeps in the local worker's wait: 2 ms is far below a cell's
   // time and costs no measurable CPU.
   constexpr std::chrono::milliseconds kPoll{2};
-  while (active > 0 || local->busy()) {
+  while (active_ > 0 || local_->busy()) {
     bool progress = false;
-    if (auto f = local->finished(std::chrono::milliseconds{0})) {
+    if (auto f = local_->finished(std::chrono::milliseconds{0})) {
       on_local(*f);
       progress = true;
     }
-    if (active > 0) {
-      int flag = 0;
-      MPI_Status status;
-      check(MPI_Iprobe(MPI_ANY_SOURCE, tag_result, MPI_COMM_WORLD, &flag, &status), "probe");
-      if (flag) {
-        int from = 0;
-        const std::string text_in = receive_text(from, tag_result);
-        const long long index = handle([&] { store_message(text_in); }, !text_in.empty());
-        check(MPI_Send(&index, 1, MPI_LONG_LONG, from, tag_work, MPI_COMM_WORLD), "send");
-        if (index < 0) --active;
-        progress = true;
-      }
-    }
+    if (active_ > 0 && poll_remote()) progress = true;
     if (progress) continue;
-    if (!local->busy()) {
+    if (!local_->busy()) {
       std::this_thread::sleep_for(kPoll);
-    } else if (auto f = local->finished(kPoll)) {
+    } else if (auto f = local_->finished(kPoll)) {
       on_local(*f);
     }
   }
-  local.reset();
-  if (failure) {
-    if (options.log)
-      *options.log << fmt::format(
+  local_.reset();
+  if (failure_) {
+    if (options_.log)
+      *options_.log << fmt::format(
           "sweep stopped: {} committed, {} finished cell(s) not stored, {} cell(s) not started\n",
-          committed, not_stored, pending.size() - next);
-    std::rethrow_exception(failure);
+          committed_, not_stored_, pending_.size() - next_);
+    std::rethrow_exception(failure_);
   }
-  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return summary;
+  summary_.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  return summary_;
+}
+
+}  // namespace
+
+SweepSummary run_sweep_mpi(const std::filesystem::path& study_file, StudyVariant variant,
+                           const std::filesystem::path& database, const SweepOptions& options,
+                           bool& is_root) {
+  MpiSession mpi;
+  is_root = mpi.rank() == 0;
+  const Study study = broadcast_study(study_file, variant, mpi.rank());
+  std::vector<std::string> skipped;
+  const std::vector<Cell> cells = expand_cells(study, &skipped);
+  if (!is_root) return run_remote_worker(cells, mpi.rank());
+  if (options.log)
+    for (const auto& line : skipped) *options.log << line << "\n";
+  ResultStore store = ResultStore::open_or_create(database);
+  return Coordinator(study, cells, store, options, mpi.size()).run();
 }
 
 #else
@@ -366,7 +422,7 @@ bool mpi_available() {
   return false;
 }
 
-SweepSummary run_sweep_mpi(const std::filesystem::path&, bool, const std::filesystem::path&,
+SweepSummary run_sweep_mpi(const std::filesystem::path&, StudyVariant, const std::filesystem::path&,
                            const SweepOptions&, bool&) {
   throw std::invalid_argument("this ssmc was built without MPI (SSMC_WITH_MPI=OFF)");
 }

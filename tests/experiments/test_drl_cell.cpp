@@ -60,7 +60,7 @@ long long count(detail::Connection& db, const std::string& sql) {
 
 TEST_CASE("drl cells store curves, evaluations, a front and the played trajectory", "[drl_cell]") {
   TempDir dir("drl-cell");
-  const Study study = parse_study(drl_study, "drl.toml", false);
+  const Study study = parse_study(drl_study, "drl.toml", StudyVariant::full);
   SweepOptions options;
   options.jobs = 2;
   const SweepSummary summary = run_sweep(study, dir / "two.db", options);
@@ -100,7 +100,7 @@ TEST_CASE("drl cell options are checked before any cell runs", "[drl_cell]") {
     return expand_cells(parse_study(
         "name = \"bad\"\nseeds = [1]\n[budget]\nepisodes = 1\n[[solver]]\nkind = \"drl\"\n" +
             solver,
-        "bad.toml", false));
+        "bad.toml", StudyVariant::full));
   };
   CHECK_THROWS_WITH(cells_of("name = \"a2c\"\n"), Catch::Contains("a2c"));
   CHECK_THROWS_WITH(
@@ -127,7 +127,7 @@ name = "sac"
 [solver.options]
 agent = { gradient_steps = 2, batch_size = 32 }
 )",
-                                  "merge.toml", false);
+                                  "merge.toml", StudyVariant::full);
   const auto cells = expand_cells(study);
   REQUIRE(cells.size() == 1);
   const auto& agent = cells.front().options.at("agent");

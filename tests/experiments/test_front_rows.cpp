@@ -50,7 +50,7 @@ void check_same_row(const pareto::FrontPoint& a, const pareto::FrontPoint& b) {
 }  // namespace
 
 TEST_CASE("a policy's episode gives the same front row in a sweep cell and directly", "[rows]") {
-  const auto cells = expand_cells(parse_study(study_text, "rows.toml", false));
+  const auto cells = expand_cells(parse_study(study_text, "rows.toml", StudyVariant::full));
   REQUIRE(cells.size() == 3);
   REQUIRE(cells[0].solver == "greedy");
   const CellResult cell = run_cell(cells[0]);
@@ -65,7 +65,7 @@ TEST_CASE("a policy's episode gives the same front row in a sweep cell and direc
 
 TEST_CASE("an offline solution gives the same front rows in a sweep cell and through solve",
           "[rows]") {
-  const auto cells = expand_cells(parse_study(study_text, "rows.toml", false));
+  const auto cells = expand_cells(parse_study(study_text, "rows.toml", StudyVariant::full));
   for (std::size_t k : {1u, 2u}) {
     const Cell& c = cells[k];
     INFO(c.solver);
@@ -98,7 +98,7 @@ TEST_CASE("unknown methods and options are refused before any cell runs, naming 
           "[rows][registry]") {
   auto refusal = [](const std::string& text) {
     try {
-      expand_cells(parse_study(text, "bad.toml", false));
+      expand_cells(parse_study(text, "bad.toml", StudyVariant::full));
     } catch (const std::invalid_argument& e) {
       return std::string(e.what());
     }
@@ -129,7 +129,7 @@ TEST_CASE("the report shares every run's hypervolume against the clairvoyant fro
   testing::TempDir dir("rows-report");
   SweepOptions options;
   options.jobs = 2;
-  run_sweep(parse_study(study_text, "rows.toml", false), dir / "r.db", options);
+  run_sweep(parse_study(study_text, "rows.toml", StudyVariant::full), dir / "r.db", options);
   write_report(dir / "r.db", dir / "out", {});
   std::ifstream csv(dir / "out" / "rows" / "hv_share.csv");
   std::map<std::string, double> share;

@@ -20,7 +20,7 @@ TEST_CASE("95 % confidence half-width uses Student's t", "[report]") {
 
 TEST_CASE("a report holds the tables and every front, curve and trajectory", "[report]") {
   TempDir dir("report");
-  const Study study = parse_study(small_study("rep", 3, false), "rep.toml", false);
+  const Study study = parse_study(small_study("rep", 3, false), "rep.toml", StudyVariant::full);
   SweepOptions options;
   options.jobs = 2;
   run_sweep(study, dir / "r.db", options);

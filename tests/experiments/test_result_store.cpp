@@ -96,7 +96,8 @@ TEST_CASE("a foreign or corrupt file is refused and left byte for byte untouched
 
 TEST_CASE("a commit is one run; a done run is never replaced, a failed one is", "[store]") {
   TempDir dir("commit");
-  const Study study = parse_study(small_study("commit", 1, false), "commit.toml", false);
+  const Study study =
+      parse_study(small_study("commit", 1, false), "commit.toml", StudyVariant::full);
   const auto cells = expand_cells(study);
   REQUIRE(cells.size() == 2 * 3);
   ResultStore store = ResultStore::open_or_create(dir / "r.db");
@@ -128,7 +129,7 @@ TEST_CASE("a commit is one run; a done run is never replaced, a failed one is", 
 }
 
 TEST_CASE("results survive the MPI message format unchanged", "[store]") {
-  const Study study = parse_study(small_study("json", 1, false), "json.toml", false);
+  const Study study = parse_study(small_study("json", 1, false), "json.toml", StudyVariant::full);
   const auto cells = expand_cells(study);
   const CellResult a = run_cell(cells[1]);
   const CellResult b = cell_result_from_json(nlohmann::json::parse(to_json(a).dump()));
@@ -147,7 +148,8 @@ namespace {
 
 // A store with `seeds` x 6 committed runs (several dozen pages, trajectories in overflow pages).
 void fill_store(const std::filesystem::path& path, int seeds) {
-  const Study study = parse_study(small_study("fill", seeds, false), "fill.toml", false);
+  const Study study =
+      parse_study(small_study("fill", seeds, false), "fill.toml", StudyVariant::full);
   const auto cells = expand_cells(study);
   ResultStore store = ResultStore::open_or_create(path);
   store.register_experiment(study, cells.size());
@@ -200,7 +202,8 @@ TEST_CASE("a store with a damaged page in its middle is refused untouched, in on
 TEST_CASE("a full disk or a read-only store is named as such, never as corruption", "[store]") {
   TempDir dir("storage");
   const auto path = dir / "r.db";
-  const Study study = parse_study(small_study("storage", 1, false), "storage.toml", false);
+  const Study study =
+      parse_study(small_study("storage", 1, false), "storage.toml", StudyVariant::full);
   auto cells = expand_cells(study);
   // a policy cell: its trajectory needs pages of its own
   cells.erase(

@@ -44,7 +44,7 @@ grid_points_xy = 5
 }  // namespace
 
 TEST_CASE("grid expansion: cartesian products, first axis slowest, seeds innermost", "[study]") {
-  const Study study = parse_study(grid_study, "grid.toml", false);
+  const Study study = parse_study(grid_study, "grid.toml", StudyVariant::full);
   const auto cells = expand_cells(study);
   // 3 x 2 scenario points, (1 + 2) solver variants, 3 seeds.
   REQUIRE(cells.size() == 3 * 2 * 3 * 3);
@@ -80,17 +80,18 @@ TEST_CASE("grid expansion: cartesian products, first axis slowest, seeds innermo
 }
 
 TEST_CASE("cell keys depend on the experiment, grid point, solver and seed only", "[study]") {
-  const auto a = expand_cells(parse_study(grid_study, "grid.toml", false));
-  const auto b = expand_cells(parse_study(grid_study, "other-name-same-text.toml", false));
+  const auto a = expand_cells(parse_study(grid_study, "grid.toml", StudyVariant::full));
+  const auto b =
+      expand_cells(parse_study(grid_study, "other-name-same-text.toml", StudyVariant::full));
   REQUIRE(a.size() == b.size());
   for (std::size_t k = 0; k < a.size(); ++k) CHECK(a[k].key == b[k].key);
-  const auto quick = expand_cells(parse_study(grid_study, "grid.toml", true));
+  const auto quick = expand_cells(parse_study(grid_study, "grid.toml", StudyVariant::quick));
   CHECK(quick.front().experiment == "grid:quick");
   CHECK(quick.front().key != a.front().key);  // the quick variant is its own experiment
 }
 
 TEST_CASE("the quick variant shortens seeds and axes and overrides the budget", "[study]") {
-  const Study study = parse_study(grid_study, "grid.toml", true);
+  const Study study = parse_study(grid_study, "grid.toml", StudyVariant::quick);
   CHECK(study.experiment() == "grid:quick");
   const auto cells = expand_cells(study);
   REQUIRE(cells.size() == 3 * 1 * 3 * 1);
@@ -104,7 +105,7 @@ TEST_CASE("the quick variant shortens seeds and axes and overrides the budget", 
 TEST_CASE("study errors name the file, the key and the rule", "[study]") {
   auto error_of = [](const std::string& text) {
     try {
-      expand_cells(parse_study(text, "bad.toml", false));
+      expand_cells(parse_study(text, "bad.toml", StudyVariant::full));
     } catch (const std::invalid_argument& e) {
       return std::string(e.what());
     }
@@ -132,22 +133,61 @@ TEST_CASE("study errors name the file, the key and the rule", "[study]") {
   CHECK_THAT(error_of(head + hover + "colour = 3\n"), Catch::Contains("colour: unknown key"));
   CHECK_THAT(error_of(head), Catch::Contains("at least one [[solver]]"));
   try {
-    parse_study(head + hover, "noquick.toml", true);
+    parse_study(head + hover, "noquick.toml", StudyVariant::quick);
     FAIL("a study without [quick] has no quick variant");
   } catch (const std::invalid_argument& e) {
     CHECK_THAT(e.what(), Catch::Contains("no [quick] table"));
   }
+  CHECK_THAT(error_of(head + hover + "[paper]\ncolour = 3\n"),
+             Catch::Contains("paper.colour: unknown key"));
+  CHECK_THAT(error_of(head + "paper = 3\n" + hover), Catch::Contains("paper: expected a table"));
+  CHECK_THROWS_WITH(parse_variant("papers", "--variant"),
+                    Catch::Contains("--variant: 'papers' is not a study variant"));
 }
 
-TEST_CASE("every committed study parses and expands, full and quick", "[study]") {
+TEST_CASE("the paper variant applies its own seeds and budget and has its own experiment key",
+          "[study]") {
+  const std::string text = R"(name = "two"
+seeds = [1, 2]
+[budget]
+episodes = 10
+[[solver]]
+kind = "drl"
+name = "sac"
+[quick]
+seeds = [1]
+[paper]
+seeds = [1, 2, 3, 4, 5]
+[paper.budget]
+episodes = 500
+)";
+  const Study full = parse_study(text, "two.toml", StudyVariant::full);
+  const Study paper = parse_study(text, "two.toml", StudyVariant::paper);
+  const Study quick = parse_study(text, "two.toml", StudyVariant::quick);
+  CHECK(full.seeds.size() == 2);
+  CHECK(quick.seeds.size() == 1);
+  CHECK(paper.seeds.size() == 5);
+  CHECK(paper.variant_budget.at("episodes") == 500);
+  CHECK(quick.variant_budget.empty());
+  CHECK(paper.experiment() == "two:paper");
+  CHECK(quick.experiment() == "two:quick");
+  CHECK(full.experiment() == "two");
+  CHECK(parse_variant("paper", "--variant") == StudyVariant::paper);
+}
+
+TEST_CASE("every committed study parses and expands, full, quick and paper", "[study]") {
   const std::filesystem::path dir = std::filesystem::path(SSMC_SOURCE_DIR) / "experiments/studies";
   std::size_t files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".toml") continue;
     ++files;
     INFO(entry.path().string());
-    for (bool quick : {false, true}) {
-      const Study study = load_study(entry.path(), quick);
+    for (const StudyVariant variant :
+         {StudyVariant::full, StudyVariant::quick, StudyVariant::paper}) {
+      const Study study = load_study(entry.path(), variant);
+      CHECK(study.experiment() == (variant == StudyVariant::full
+                                       ? study.name
+                                       : study.name + ":" + std::string(variant_name(variant))));
       CHECK(study.name == entry.path().stem().string());
       std::vector<std::string> skipped;
       const auto cells = expand_cells(study, &skipped);
@@ -164,7 +204,7 @@ TEST_CASE("every committed study parses and expands, full and quick", "[study]")
 TEST_CASE("appendix A holds two UAVs and two eavesdroppers", "[study]") {
   const Study study = load_study(
       std::filesystem::path(SSMC_SOURCE_DIR) / "experiments/studies/appendix_a_two_uavs.toml",
-      true);
+      StudyVariant::quick);
   CHECK(study.base.uavs.size() == 2);
   CHECK(study.base.eves.size() == 2);
   CHECK(study.base.alices.size() == 1);

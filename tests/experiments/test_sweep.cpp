@@ -30,7 +30,7 @@ std::string clean_dump(const TempDir& dir, const std::string& study_text) {
   const auto db = dir / "clean.db";
   SweepOptions options;
   options.jobs = 1;
-  run_sweep(parse_study(study_text, "clean.toml", false), db, options);
+  run_sweep(parse_study(study_text, "clean.toml", StudyVariant::full), db, options);
   return canonical_dump(db);
 }
 
@@ -39,7 +39,7 @@ std::string clean_dump(const TempDir& dir, const std::string& study_text) {
 TEST_CASE("a sweep runs every cell once; a re-run skips them all", "[sweep]") {
   TempDir dir("sweep");
   const std::string text = small_study("resume", 2, false);
-  const Study study = parse_study(text, "resume.toml", false);
+  const Study study = parse_study(text, "resume.toml", StudyVariant::full);
   SweepOptions options;
   options.jobs = 2;
   const SweepSummary first = run_sweep(study, dir / "r.db", options);
@@ -144,7 +144,7 @@ TEST_CASE("ssmc sweep refuses a foreign database with one clear line and exit co
 
 TEST_CASE("a commit that fails stops the sweep: no worker starts another cell", "[sweep]") {
   TempDir dir("stop");
-  const Study study = parse_study(small_study("stop", 10, true), "stop.toml", false);
+  const Study study = parse_study(small_study("stop", 10, true), "stop.toml", StudyVariant::full);
   const auto path = dir / "r.db";
   ResultStore store = ResultStore::open_or_create(path);
   // Room for the experiment's row and a small run or two, none for a policy's trajectory: an early

@@ -41,7 +41,7 @@ bool mpi_available();
 // The MPI sweep: rank 0 reads the study file, sends its text to every rank, owns the database
 // and hands out cells one at a time; ranks 1..N-1 run them. Returns rank 0's summary on rank 0
 // and the worker's own count (done/failed) elsewhere; `is_root` tells which.
-SweepSummary run_sweep_mpi(const std::filesystem::path& study_file, bool quick,
+SweepSummary run_sweep_mpi(const std::filesystem::path& study_file, StudyVariant variant,
                            const std::filesystem::path& database, const SweepOptions& options,
                            bool& is_root);
 
