@@ -58,6 +58,8 @@ endfunction()
 # Only cell_kinds.cpp and evaluate.cpp depend on whether the deep-RL part is in: the other sources
 # are compiled once for both variants.
 set(ssmc_experiments_variant_sources src/cell_kinds.cpp src/evaluate.cpp)
+# cell_kinds.cpp includes no LibTorch: it skips the deep-RL variant's precompiled header.
+set_source_files_properties(src/cell_kinds.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 set(ssmc_experiments_common_sources ${ssmc_experiments_sources})
 list(REMOVE_ITEM ssmc_experiments_common_sources ${ssmc_experiments_variant_sources})
 add_library(ssmc_experiments_common OBJECT ${ssmc_experiments_common_sources})
@@ -77,6 +79,7 @@ function(ssmc_experiments_library name with_drl drl_program)
   if(with_drl)
     target_link_libraries(${name} PRIVATE ssmc::drl)
     target_compile_definitions(${name} PRIVATE SSMC_EXPERIMENTS_WITH_DRL=1)
+    ssmc_reuse_torch_pch(${name})
   elseif(drl_program)
     target_compile_definitions(${name} PRIVATE SSMC_EXPERIMENTS_DRL_PROGRAM="${drl_program}")
   endif()

@@ -5,8 +5,11 @@
 add_library(ssmc_catch_main STATIC catch_main.cpp)
 target_link_libraries(ssmc_catch_main PUBLIC Catch2::Catch2 PRIVATE ssmc_warnings)
 
+# SHARD_BY_FILE: the tests that are not [slow] run as one CTest test per source file (Catch's
+# "#file" tags) instead of one process per test case, for binaries whose start-up (LibTorch: about
+# 2 s) is longer than most of their test cases; the [slow] ones stay one test each.
 function(ssmc_add_test_executable name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "SHARD_BY_FILE" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} ssmc_catch_main ssmc_warnings)
   target_compile_definitions(${name} PRIVATE
@@ -23,7 +26,24 @@ function(ssmc_add_test_executable name)
       set(has_slow TRUE)
     endif()
   endforeach()
-  if(has_slow)
+  if(ARG_SHARD_BY_FILE)
+    foreach(source ${ARG_SOURCES})
+      get_filename_component(path ${source} ABSOLUTE BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+      file(READ ${path} text)
+      string(FIND "${text}" "TEST_CASE(" at)
+      if(at EQUAL -1)
+        continue()
+      endif()
+      get_filename_component(stem ${source} NAME_WE)
+      # -w NoTests: a shard that matches no test case fails instead of passing empty.
+      add_test(NAME ${name}.${stem}
+               COMMAND ${name} "-#" "[#${stem}]~[slow]" -w NoTests)
+      set_tests_properties(${name}.${stem} PROPERTIES LABELS "${name}")
+    endforeach()
+    if(has_slow)
+      catch_discover_tests(${name} TEST_SPEC "[slow]" PROPERTIES LABELS "${name}_slow" COST 1000)
+    endif()
+  elseif(has_slow)
     catch_discover_tests(${name} TEST_SPEC "~[slow]" PROPERTIES LABELS "${name}")
     # COST: with no timings of an earlier run (a fresh CI machine) CTest starts the costliest tests
     # first, so a minutes-long learning check does not start last and run alone on one core.

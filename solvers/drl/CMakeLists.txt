@@ -16,6 +16,19 @@ if(SSMC_PRECOMPILE_TORCH)
   target_precompile_headers(ssmc_drl PRIVATE <torch/torch.h>)
 endif()
 set_target_properties(ssmc_drl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The other targets that include LibTorch (the CLI, the drl cell kind, tests, benchmark) use this
+# library's precompiled header instead of parsing LibTorch again or precompiling it again. GCC takes
+# a precompiled header only when the options that change code generation match, so they compile
+# with the library's -fPIC (an executable's objects would otherwise get the default -fPIE) and its
+# warning options; -Winvalid-pch says so in the build log if GCC refuses it anyway.
+function(ssmc_reuse_torch_pch target)
+  if(SSMC_PRECOMPILE_TORCH)
+    target_compile_options(${target} PRIVATE -fPIC -Wno-unused-parameter -Winvalid-pch)
+    # The library's command-line macros too (it links fmt, a shared library here).
+    target_compile_definitions(${target} PRIVATE FMT_SHARED)
+    target_precompile_headers(${target} REUSE_FROM ssmc_drl)
+  endif()
+endfunction()
 if(SSMC_UNITY_TORCH)
   set_target_properties(ssmc_drl PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${SSMC_UNITY_TORCH_BATCH})
 endif()
@@ -28,4 +41,5 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli.cpp)
   add_library(ssmc_drl_cli ${CMAKE_CURRENT_SOURCE_DIR}/src/cli.cpp)
   add_library(ssmc::drl_cli ALIAS ssmc_drl_cli)
   target_link_libraries(ssmc_drl_cli PUBLIC ssmc::drl CLI11::CLI11 PRIVATE fmt::fmt ssmc_warnings)
+  ssmc_reuse_torch_pch(ssmc_drl_cli)
 endif()

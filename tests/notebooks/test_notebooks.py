@@ -97,19 +97,23 @@ TINY_BUDGET = {"episodes": 6, "evaluation_every": 3, "evaluation_episodes": 1,
 
 
 def fast_study(args, study: str) -> pathlib.Path:
-    """The study's quick variant (its seeds, grid, scenario, name) on a tiny budget, keeping the
-    solvers whose cells take well under a second there: references, scripted policies, the
-    deep-RL learners and MOPSO (in each offline mode the study runs it in), so that the clairvoyant
-    front and the hypervolume shares are drawn. The gradient solvers are left out: one Ipopt or
+    """The study's quick variant (its seeds, grid, scenario, name, solver list) on a tiny budget,
+    keeping of its solvers those whose cells take well under a second there: references, scripted
+    policies, the deep-RL learners and MOPSO (in each offline mode the study runs it in), so that
+    the clairvoyant front and the hypervolume shares are drawn. The gradient solvers are left out: one Ipopt or
     SLSQP cell takes seconds to minutes even with the quick budget."""
     spec = tomllib.loads((args.source / "experiments/studies" / f"{study}.toml").read_text())
     quick = spec.pop("quick", {})
+    spec.pop("paper", None)  # its solver list names solvers this test leaves out
     # The quick budget over the full one, as `ssmc sweep --quick` applies them (the deep-RL cells
     # would otherwise train for the full budget's episodes).
     spec["budget"] = merge(merge(spec.pop("budget", {}), quick.get("budget", {})), TINY_BUDGET)
     spec["seeds"] = quick.get("seeds", spec["seeds"])
     if "grid" in quick:
         spec["grid"] = merge(spec.get("grid", {}), quick["grid"])
+    # The quick variant's solver list, as `ssmc sweep --quick` keeps it, then only the fast kinds.
+    if "solvers" in quick:
+        spec["solver"] = [s for s in spec["solver"] if s.get("label", s["name"]) in quick["solvers"]]
     spec["solver"] = [s for s in spec["solver"] if s["kind"] in ("reference", "policy", "drl")
                       or (s["kind"] == "offline" and s["name"] == "mopso")]
     if quick.get("solver_grid"):
