@@ -132,6 +132,19 @@ def _face(solver: str) -> str:
     return "white" if _planned(solver) else colour(solver)
 
 
+READING_KEY = "jamming.alice_cancels"
+READINGS = ("printed", "alice_cancels")
+
+
+def reading() -> str:
+    """The reading of the jamming at Alice the figures show: SSMC_READING=printed (the default:
+    the UAV's jamming reaches Alice as printed) or alice_cancels (Alice removes it)."""
+    value = os.environ.get("SSMC_READING", "printed")
+    if value not in READINGS:
+        raise ValueError(f"SSMC_READING={value!r}: expected one of {', '.join(READINGS)}")
+    return value
+
+
 def sweep_command(study: str, database: str) -> str:
     return f"ssmc sweep experiments/studies/{study}.toml --quick --db {database}"
 
@@ -265,6 +278,24 @@ class Store:
             "r.parameters_hash WHERE r.experiment = ? AND r.status = 'done'", self.connection,
             params=(experiment,))
         parameters = runs.parameters.map(json.loads)
+        # One reading of the jamming at Alice per figure (docs/reproduction.md): the paper variant
+        # runs both as a grid axis; SSMC_READING picks one and the axis leaves the grid labels.
+        wanted = reading()
+        has_axis = parameters.map(lambda p: READING_KEY in p)
+        if has_axis.any():
+            keep = parameters.map(lambda p: p.get(READING_KEY) == (wanted == "alice_cancels"))
+            runs, parameters = runs[keep].reset_index(drop=True), parameters[keep].reset_index(drop=True)
+            parameters = parameters.map(lambda p: {k: v for k, v in p.items() if k != READING_KEY})
+        elif wanted != "printed":
+            if not quiet:
+                print(f"Study '{name}' ({experiment}) was run under one reading only (as printed); "
+                      f"SSMC_READING={wanted} needs its paper variant, which runs both.")
+            return None
+        if runs.empty:
+            if not quiet:
+                print(f"Study '{name}' ({experiment}) has no finished runs under the {wanted} "
+                      f"reading yet: nothing to draw.")
+            return None
         grid_keys = sorted({k for p in parameters for k in p})
         for key in grid_keys:
             runs[key] = parameters.map(lambda p, k=key: p.get(k))
@@ -274,6 +305,7 @@ class Store:
         metrics = pd.read_sql_query(
             "SELECT m.run_key, m.name, m.value FROM metrics m JOIN runs r USING (run_key) WHERE "
             "r.experiment = ? AND r.status = 'done'", self.connection, params=(experiment,))
+        metrics = metrics[metrics.run_key.isin(runs.run_key)]
         metrics = (metrics.pivot(index="run_key", columns="name", values="value").reset_index()
                    if len(metrics) else pd.DataFrame({"run_key": runs.run_key}))
         description = self.connection.execute(

@@ -6,6 +6,8 @@
 #   OUTDIR/timings.tsv            notebook, seconds, status
 # Usage: scripts/make-figures.sh DB OUTDIR [NOTEBOOK ...]   (default: every notebook)
 # A study missing from DB is not a failure: its notebook says how to produce it and draws nothing.
+# SSMC_READING=alice_cancels draws the paper variant's runs under the second reading of the jamming
+# at Alice (default: printed; docs/reproduction.md).
 # Exit status 1 when a notebook failed to execute, 2 on wrong usage.
 set -euo pipefail
 if [ $# -lt 2 ]; then

@@ -84,13 +84,20 @@ std::string read_string(const toml::table& t, const std::string& key, const std:
   return *node->value<std::string>();
 }
 
+// A variant's axes over the full study's: an axis of the same key gets the variant's values; a new
+// key is appended (last, so it varies fastest) only where `may_add` (the scenario grid: e.g. the
+// reproduction's [paper.grid] jamming.alice_cancels = [false, true] runs both readings).
 void replace_axes(std::vector<GridAxis>& axes, const std::vector<GridAxis>& replacements,
-                  const std::string& source, const std::string& where) {
+                  const std::string& source, const std::string& where, bool may_add) {
   for (const auto& r : replacements) {
     auto it = std::find_if(axes.begin(), axes.end(), [&](const auto& a) { return a.key == r.key; });
-    if (it == axes.end())
+    if (it != axes.end()) {
+      it->values = r.values;
+    } else if (may_add) {
+      axes.push_back(r);
+    } else {
       fail(source, where + "." + r.key, "a variant may only replace axes of the full grid");
-    it->values = r.values;
+    }
   }
 }
 
@@ -221,7 +228,7 @@ void apply_variant(const toml::table& table, const std::string& variant, const s
       if (!node.is_table()) fail(source, at, "expected a table of axes");
       std::vector<GridAxis> axes;
       collect_axes(*node.as_table(), "", at, source, axes);
-      replace_axes(study.grid, axes, source, at);
+      replace_axes(study.grid, axes, source, at, true);
     } else if (name == "solvers") {
       const auto* array = node.as_array();
       if (!array || array->empty()) fail(source, at, "expected a list of labels");
@@ -251,7 +258,7 @@ void apply_variant(const toml::table& table, const std::string& variant, const s
         } else {
           std::vector<GridAxis> axes;
           collect_axes(*entry.second.as_table(), "", at, source, axes);
-          replace_axes(spec.grid, axes, source, key);
+          replace_axes(spec.grid, axes, source, key, false);
         }
       }
     } else {

@@ -152,14 +152,16 @@ seeds = [1, 2]
 [budget]
 episodes = 10
 [[solver]]
-kind = "drl"
-name = "sac"
+kind = "policy"
+name = "hover"
 [quick]
 seeds = [1]
 [paper]
 seeds = [1, 2, 3, 4, 5]
 [paper.budget]
 episodes = 500
+[paper.grid]
+jamming.alice_cancels = [false, true]
 )";
   const Study full = parse_study(text, "two.toml", StudyVariant::full);
   const Study paper = parse_study(text, "two.toml", StudyVariant::paper);
@@ -173,6 +175,16 @@ episodes = 500
   CHECK(quick.experiment() == "two:quick");
   CHECK(full.experiment() == "two");
   CHECK(parse_variant("paper", "--variant") == StudyVariant::paper);
+  // A variant may add a scenario axis (both readings), which the other variants do not have.
+  REQUIRE(paper.grid.size() == 1);
+  CHECK(paper.grid[0].key == "jamming.alice_cancels");
+  CHECK(full.grid.empty());
+  CHECK(quick.grid.empty());
+  const auto cells = expand_cells(paper);
+  REQUIRE(cells.size() == 2 * 5);
+  // Grid points outermost: seeds 1-5 as printed, then seeds 1-5 with Alice cancelling.
+  CHECK(cells[0].scenario.jamming.alice_cancels == false);
+  CHECK(cells[5].scenario.jamming.alice_cancels == true);
 }
 
 TEST_CASE("every committed study parses and expands, full, quick and paper", "[study]") {
