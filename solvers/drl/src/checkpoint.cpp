@@ -256,4 +256,72 @@ void CheckpointReader::require(const std::string& key, const nlohmann::json& val
                     manifest_.contains(key) ? manifest_.at(key).dump() : "none", value.dump()));
 }
 
+const std::filesystem::path& CheckpointMembers::dir() const {
+  return writer_ ? writer_->dir() : reader_->dir();
+}
+
+void CheckpointMembers::fixed(const std::string& key, const nlohmann::json& value) {
+  if (writer_)
+    writer_->manifest()[key] = value;
+  else
+    reader_->require(key, value);
+}
+
+void CheckpointMembers::note(const std::string& key, const nlohmann::json& value) {
+  if (writer_) writer_->manifest()[key] = value;
+}
+
+const nlohmann::json& CheckpointMembers::manifest_at(const std::string& key) const {
+  const nlohmann::json& m = reader_->manifest();
+  if (!m.contains(key))
+    throw std::invalid_argument("checkpoint " + reader_->dir().string() +
+                                ": manifest.json has no " + key);
+  return m.at(key);
+}
+
+void CheckpointMembers::module(const std::string& name, torch::nn::Module& module) {
+  if (writer_)
+    writer_->add_module(name, module);
+  else
+    reader_->load_module(name, module);
+}
+
+void CheckpointMembers::optimizer(const std::string& name, torch::optim::Optimizer& optimizer) {
+  if (writer_)
+    writer_->add_optimizer(name, optimizer);
+  else
+    reader_->load_optimizer(name, optimizer);
+}
+
+void CheckpointMembers::tensor(const std::string& name, torch::Tensor& member) {
+  if (writer_) return writer_->add_tensor(name, member);
+  const torch::Tensor stored = reader_->tensor(name);
+  if (!stored.sizes().equals(member.sizes()))
+    throw std::invalid_argument(fmt::format(
+        "checkpoint {}: tensor {} has shape {}, this agent's {}", reader_->dir().string(), name,
+        fmt::join(stored.sizes(), "x"), fmt::join(member.sizes(), "x")));
+  torch::NoGradGuard no_grad;
+  member.copy_(stored);
+}
+
+void CheckpointMembers::doubles(const std::string& name, std::span<double> values) {
+  if (writer_)
+    return writer_->add_tensor(
+        name, torch::tensor(std::vector<double>(values.begin(), values.end()), torch::kFloat64));
+  const torch::Tensor stored = reader_->tensor(name);
+  if (stored.numel() != static_cast<std::int64_t>(values.size()) ||
+      stored.scalar_type() != torch::kFloat64)
+    throw std::invalid_argument(fmt::format("checkpoint {}: tensor {} must hold {} float64 values",
+                                            reader_->dir().string(), name, values.size()));
+  const torch::Tensor flat = stored.contiguous();
+  std::copy_n(flat.data_ptr<double>(), values.size(), values.begin());
+}
+
+void CheckpointMembers::rng(const std::string& name, Rng& member) {
+  if (writer_)
+    writer_->add_rng(name, member);
+  else
+    member = reader_->rng(name);
+}
+
 }  // namespace ssmc::drl

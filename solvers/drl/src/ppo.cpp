@@ -136,60 +136,40 @@ class PpoAgent final : public Agent {
 
   void save(const std::filesystem::path& dir) const override {
     CheckpointWriter writer(dir, algorithm());
-    auto& m = writer.manifest();
-    m["observation_size"] = observation_size_;
-    m["action_size"] = action_size_;
-    m["reward_size"] = reward_size_;
-    m["hidden_width"] = config_.hidden_width;
-    m["hidden_depth"] = config_.hidden_depth;
-    m["rollout_steps"] = config_.rollout_steps;
-    m["weights"] = weights_;
-    m["gradient_steps"] = gradient_steps_;
-    writer.add_module("policy", *policy_);
-    writer.add_module("value", *value_);
-    writer.add_tensor("log_std", log_std_);
-    writer.add_optimizer("optimizer", *optimizer_);
-    std::ostringstream rollout, normaliser;
-    rollout_.write(rollout);
-    normaliser_.write(normaliser);
-    writer.add_blob("rollout", rollout.str());
-    writer.add_blob("normaliser", normaliser.str());
-    writer.add_rng("action_rng", action_rng_);
-    writer.add_rng("minibatch_rng", minibatch_rng_);
+    CheckpointMembers m(writer);
+    const_cast<PpoAgent&>(*this).members(m);  // a writer only reads the members
     writer.commit();
   }
 
   void load(const std::filesystem::path& dir) override {
     CheckpointReader reader(dir, algorithm());
-    reader.require("observation_size", observation_size_);
-    reader.require("action_size", action_size_);
-    reader.require("reward_size", reward_size_);
-    reader.require("hidden_width", config_.hidden_width);
-    reader.require("hidden_depth", config_.hidden_depth);
-    reader.require("rollout_steps", config_.rollout_steps);
-    reader.load_module("policy", *policy_);
-    reader.load_module("value", *value_);
-    const auto log_std = reader.tensor("log_std");
-    if (!log_std.sizes().equals(log_std_.sizes()))
-      throw std::invalid_argument("ppo: checkpoint log_std has another shape than this agent's");
-    {
-      torch::NoGradGuard no_grad;
-      log_std_.copy_(log_std);
-    }
-    reader.load_optimizer("optimizer", *optimizer_);
-    std::istringstream rollout(reader.blob("rollout")), normaliser(reader.blob("normaliser"));
-    rollout_.read(rollout);
-    normaliser_.read(normaliser);
-    action_rng_ = reader.rng("action_rng");
-    minibatch_rng_ = reader.rng("minibatch_rng");
-    const auto& m = reader.manifest();
-    weights_ = m.at("weights").get<std::vector<double>>();
+    CheckpointMembers m(reader);
+    members(m);
     refresh_weights();
-    gradient_steps_ = m.at("gradient_steps").get<std::uint64_t>();
     pending_.reset();
   }
 
  private:
+  // Every checkpointed member, once: save() walks it with a writer, load() with a reader.
+  void members(CheckpointMembers& m) {
+    m.fixed("observation_size", observation_size_);
+    m.fixed("action_size", action_size_);
+    m.fixed("reward_size", reward_size_);
+    m.fixed("hidden_width", config_.hidden_width);
+    m.fixed("hidden_depth", config_.hidden_depth);
+    m.fixed("rollout_steps", config_.rollout_steps);
+    m.value("weights", weights_);
+    m.value("gradient_steps", gradient_steps_);
+    m.module("policy", *policy_);
+    m.module("value", *value_);
+    m.tensor("log_std", log_std_);
+    m.optimizer("optimizer", *optimizer_);
+    m.blob("rollout", rollout_);
+    m.blob("normaliser", normaliser_);
+    m.rng("action_rng", action_rng_);
+    m.rng("minibatch_rng", minibatch_rng_);
+  }
+
   struct Pending {
     std::vector<double> observation, raw_action, normalised;
   };

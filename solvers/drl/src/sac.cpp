@@ -373,90 +373,55 @@ std::array<double, 5> SacAgent::gradient_step() {
           q_min.detach().mean().item<double>()};
 }
 
-void SacAgent::save(const std::filesystem::path& dir) const {
-  CheckpointWriter w(dir, algorithm());
-  auto& m = w.manifest();
-  m["observation_size"] = observation_size_;
-  m["action_size"] = action_size_;
-  m["reward_size"] = reward_size_;
-  m["weight_conditioned"] = config_.weight_conditioned;
-  m["config"] = config_to_json(config_);
-  m["env_steps"] = env_steps_;
-  m["gradient_steps"] = gradient_steps_;
-  m["episodes"] = episodes_;
-  m["weights"] = weights_;
-  m["current_arm"] = current_arm_;
-  w.add_module("actor", *actor_);
-  w.add_module("q", *q_);
-  w.add_module("value", *value_);
-  w.add_module("value_target", *value_target_);
+void SacAgent::members(CheckpointMembers& m) {
+  m.fixed("observation_size", observation_size_);
+  m.fixed("action_size", action_size_);
+  m.fixed("reward_size", reward_size_);
+  m.fixed("weight_conditioned", config_.weight_conditioned);
+  m.note("config", config_to_json(config_));
+  m.value("env_steps", env_steps_);
+  m.value("gradient_steps", gradient_steps_);
+  m.value("episodes", episodes_);
+  m.value("weights", weights_);
+  m.value("current_arm", current_arm_);
+  m.module("actor", *actor_);
+  m.module("q", *q_);
+  m.module("value", *value_);
+  m.module("value_target", *value_target_);
   if (transformer_) {
-    w.add_module("encoder", *encoder_);
-    w.add_module("encoder_target", *encoder_target_);
+    m.module("encoder", *encoder_);
+    m.module("encoder_target", *encoder_target_);
   }
-  w.add_optimizer("actor", *actor_optimizer_);
-  w.add_optimizer("critic", *critic_optimizer_);
+  m.optimizer("actor", *actor_optimizer_);
+  m.optimizer("critic", *critic_optimizer_);
   // log(alpha) and its Adam state: {log_alpha, first moment, second moment, steps}.
-  w.add_tensor("alpha",
-               torch::tensor({log_alpha_, alpha_optimizer_.first_moment,
-                              alpha_optimizer_.second_moment, double(alpha_optimizer_.steps)},
-                             torch::kFloat64));
-  std::ostringstream buffer, normaliser, mab;
-  buffer_.write(buffer);
-  normaliser_.write(normaliser);
-  w.add_blob("replay_buffer", buffer.str());
-  w.add_blob("normaliser", normaliser.str());
-  if (mab_) {
-    mab_->write(mab);
-    w.add_blob("mab", mab.str());
+  std::array<double, 4> alpha{log_alpha_, alpha_optimizer_.first_moment,
+                              alpha_optimizer_.second_moment, double(alpha_optimizer_.steps)};
+  m.doubles("alpha", alpha);
+  if (m.loading()) {
+    log_alpha_ = alpha[0];
+    alpha_optimizer_.first_moment = alpha[1];
+    alpha_optimizer_.second_moment = alpha[2];
+    alpha_optimizer_.steps = static_cast<std::int64_t>(alpha[3]);
   }
-  w.add_rng("agent", rng_);
-  w.commit();
+  m.blob("replay_buffer", buffer_);
+  m.blob("normaliser", normaliser_);
+  if (mab_) m.blob("mab", *mab_);
+  m.rng("agent", rng_);
+}
+
+void SacAgent::save(const std::filesystem::path& dir) const {
+  CheckpointWriter writer(dir, algorithm());
+  CheckpointMembers m(writer);
+  const_cast<SacAgent&>(*this).members(m);  // a writer only reads the members
+  writer.commit();
 }
 
 void SacAgent::load(const std::filesystem::path& dir) {
   ++loads_;  // the Eigen copy of the actor is stale from here, also if the load fails midway
-  CheckpointReader r(dir, algorithm());
-  r.require("observation_size", observation_size_);
-  r.require("action_size", action_size_);
-  r.require("reward_size", reward_size_);
-  r.require("weight_conditioned", config_.weight_conditioned);
-  r.load_module("actor", *actor_);
-  r.load_module("q", *q_);
-  r.load_module("value", *value_);
-  r.load_module("value_target", *value_target_);
-  if (transformer_) {
-    r.load_module("encoder", *encoder_);
-    r.load_module("encoder_target", *encoder_target_);
-  }
-  r.load_optimizer("actor", *actor_optimizer_);
-  r.load_optimizer("critic", *critic_optimizer_);
-  {
-    const torch::Tensor stored = r.tensor("alpha");
-    if (stored.numel() != 4 || stored.scalar_type() != torch::kFloat64)
-      throw std::invalid_argument("checkpoint " + dir.string() +
-                                  ": tensor alpha must hold 4 float64 values (log alpha and its "
-                                  "Adam state)");
-    const double* v = stored.data_ptr<double>();
-    log_alpha_ = v[0];
-    alpha_optimizer_.first_moment = v[1];
-    alpha_optimizer_.second_moment = v[2];
-    alpha_optimizer_.steps = static_cast<std::int64_t>(v[3]);
-  }
-  std::istringstream buffer(r.blob("replay_buffer")), normaliser(r.blob("normaliser"));
-  buffer_.read(buffer);
-  normaliser_.read(normaliser);
-  if (mab_) {
-    std::istringstream mab(r.blob("mab"));
-    mab_->read(mab);
-  }
-  rng_ = r.rng("agent");
-  const auto& m = r.manifest();
-  env_steps_ = m.at("env_steps").get<std::uint64_t>();
-  gradient_steps_ = m.at("gradient_steps").get<std::uint64_t>();
-  episodes_ = m.at("episodes").get<std::uint64_t>();
-  weights_ = m.at("weights").get<std::vector<double>>();
-  current_arm_ = m.at("current_arm").get<std::size_t>();
+  CheckpointReader reader(dir, algorithm());
+  CheckpointMembers m(reader);
+  members(m);
 }
 
 std::unique_ptr<Agent> make_sac(const AgentConfig& config, std::size_t observation_size,

@@ -169,75 +169,53 @@ class DeterministicActorCritic final : public Agent {
 
   void save(const std::filesystem::path& dir) const override {
     CheckpointWriter writer(dir, algorithm());
-    auto& m = writer.manifest();
-    m["observation_size"] = observation_size_;
-    m["action_size"] = action_size_;
-    m["reward_size"] = reward_size_;
-    m["hidden_width"] = config_.hidden_width;
-    m["hidden_depth"] = config_.hidden_depth;
-    m["weights"] = weights_;
-    m["gradient_steps"] = gradient_steps_;
-    m["last_env_step"] = last_env_step_;
-    m["episode_step"] = episode_step_;
-    // Every gradient step updates the critics once; TD3's checkpoints have always named the count
-    // of critic updates too.
-    if (variant_.delayed_and_smoothed) m["critic_updates"] = gradient_steps_;
-    if (ou_noise_) {
-      m["ou_seed"] = ou_noise_->seed();
-      m["ou_steps"] = ou_noise_->steps();
-    }
-    writer.add_module("actor", *actor_);
-    writer.add_module("actor_target", *actor_target_);
-    for (std::size_t k = 0; k < variant_.critics; ++k)
-      writer.add_module(critic_name(k), *critics_[k]);
-    for (std::size_t k = 0; k < variant_.critics; ++k)
-      writer.add_module(critic_name(k) + "_target", *critic_targets_[k]);
-    writer.add_optimizer("actor_optimizer", *actor_optimizer_);
-    writer.add_optimizer("critic_optimizer", *critic_optimizer_);
-    std::ostringstream buffer, normaliser;
-    buffer_.write(buffer);
-    normaliser_.write(normaliser);
-    writer.add_blob("replay", buffer.str());
-    writer.add_blob("normaliser", normaliser.str());
-    writer.add_rng("replay_rng", replay_rng_);
-    writer.add_rng("action_rng", action_rng_);
-    if (target_noise_rng_) writer.add_rng("target_noise_rng", *target_noise_rng_);
+    CheckpointMembers m(writer);
+    const_cast<DeterministicActorCritic&>(*this).members(m);  // a writer only reads the members
     writer.commit();
   }
 
   void load(const std::filesystem::path& dir) override {
     CheckpointReader reader(dir, algorithm());
-    reader.require("observation_size", observation_size_);
-    reader.require("action_size", action_size_);
-    reader.require("reward_size", reward_size_);
-    reader.require("hidden_width", config_.hidden_width);
-    reader.require("hidden_depth", config_.hidden_depth);
-    reader.load_module("actor", *actor_);
-    reader.load_module("actor_target", *actor_target_);
-    for (std::size_t k = 0; k < variant_.critics; ++k)
-      reader.load_module(critic_name(k), *critics_[k]);
-    for (std::size_t k = 0; k < variant_.critics; ++k)
-      reader.load_module(critic_name(k) + "_target", *critic_targets_[k]);
-    reader.load_optimizer("actor_optimizer", *actor_optimizer_);
-    reader.load_optimizer("critic_optimizer", *critic_optimizer_);
-    std::istringstream buffer(reader.blob("replay")), normaliser(reader.blob("normaliser"));
-    buffer_.read(buffer);
-    normaliser_.read(normaliser);
-    replay_rng_ = reader.rng("replay_rng");
-    action_rng_ = reader.rng("action_rng");
-    if (target_noise_rng_) target_noise_rng_ = reader.rng("target_noise_rng");
-    const auto& m = reader.manifest();
-    weights_ = m.at("weights").get<std::vector<double>>();
+    CheckpointMembers m(reader);
+    members(m);
     refresh_weights();
-    gradient_steps_ = m.at("gradient_steps").get<std::uint64_t>();
-    last_env_step_ = m.at("last_env_step").get<std::uint64_t>();
-    episode_step_ = m.at("episode_step").get<std::size_t>();
-    if (ou_noise_)
-      ou_noise_->restore(m.at("ou_seed").get<std::uint64_t>(),
-                         m.at("ou_steps").get<std::uint64_t>());
   }
 
  private:
+  // Every checkpointed member, once: save() walks it with a writer, load() with a reader.
+  void members(CheckpointMembers& m) {
+    m.fixed("observation_size", observation_size_);
+    m.fixed("action_size", action_size_);
+    m.fixed("reward_size", reward_size_);
+    m.fixed("hidden_width", config_.hidden_width);
+    m.fixed("hidden_depth", config_.hidden_depth);
+    m.value("weights", weights_);
+    m.value("gradient_steps", gradient_steps_);
+    m.value("last_env_step", last_env_step_);
+    m.value("episode_step", episode_step_);
+    // Every gradient step updates the critics once; TD3's checkpoints have always named the count
+    // of critic updates too.
+    if (variant_.delayed_and_smoothed) m.note("critic_updates", gradient_steps_);
+    if (ou_noise_) {
+      std::uint64_t ou_seed = ou_noise_->seed(), ou_steps = ou_noise_->steps();
+      m.value("ou_seed", ou_seed);
+      m.value("ou_steps", ou_steps);
+      if (m.loading()) ou_noise_->restore(ou_seed, ou_steps);
+    }
+    m.module("actor", *actor_);
+    m.module("actor_target", *actor_target_);
+    for (std::size_t k = 0; k < variant_.critics; ++k) m.module(critic_name(k), *critics_[k]);
+    for (std::size_t k = 0; k < variant_.critics; ++k)
+      m.module(critic_name(k) + "_target", *critic_targets_[k]);
+    m.optimizer("actor_optimizer", *actor_optimizer_);
+    m.optimizer("critic_optimizer", *critic_optimizer_);
+    m.blob("replay", buffer_);
+    m.blob("normaliser", normaliser_);
+    m.rng("replay_rng", replay_rng_);
+    m.rng("action_rng", action_rng_);
+    if (target_noise_rng_) m.rng("target_noise_rng", *target_noise_rng_);
+  }
+
   std::uint64_t seed() const { return static_cast<std::uint64_t>(config_.seed); }
 
   // The checkpoint names: "critic" for DDPG's one, "critic1", "critic2" for TD3's twins.

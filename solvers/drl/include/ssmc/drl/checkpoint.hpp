@@ -8,6 +8,8 @@
 // names and shapes, and throws std::invalid_argument saying which of them failed.
 #include <filesystem>
 #include <map>
+#include <span>
+#include <sstream>
 #include <string>
 
 #include <torch/torch.h>
@@ -32,6 +34,7 @@ class CheckpointWriter {
   void add_rng(const std::string& name, const Rng& rng);
   // Writes everything; the writer is spent afterwards.
   void commit();
+  const std::filesystem::path& dir() const { return dir_; }
 
  private:
   std::filesystem::path dir_;
@@ -59,11 +62,62 @@ class CheckpointReader {
 
   // Throws std::invalid_argument unless manifest()[key] == value (sizes of the agent).
   void require(const std::string& key, const nlohmann::json& value) const;
+  const std::filesystem::path& dir() const { return dir_; }
 
  private:
   std::filesystem::path dir_;
   nlohmann::json manifest_;
   torch::serialize::InputArchive archive_;
+};
+
+// An agent's checkpointed members, listed once (the agent's `members` function) and walked either
+// by a writer (save) or by a reader (load), so that save and load cannot drift apart. Every call
+// names one member; on load it is restored from the checkpoint under that name.
+class CheckpointMembers {
+ public:
+  explicit CheckpointMembers(CheckpointWriter& writer) : writer_(&writer) {}
+  explicit CheckpointMembers(CheckpointReader& reader) : reader_(&reader) {}
+  bool loading() const { return reader_ != nullptr; }
+  const std::filesystem::path& dir() const;
+
+  // A size or setting the agent was built with: written; on load it must be equal (require).
+  void fixed(const std::string& key, const nlohmann::json& value);
+  // Written for the reader of the folder only (e.g. the whole configuration); not read back.
+  void note(const std::string& key, const nlohmann::json& value);
+  // A counter or value of the manifest, restored on load.
+  template <class T>
+  void value(const std::string& key, T& member) {
+    if (writer_) {
+      writer_->manifest()[key] = member;
+    } else {
+      member = manifest_at(key).template get<T>();
+    }
+  }
+  void module(const std::string& name, torch::nn::Module& module);
+  void optimizer(const std::string& name, torch::optim::Optimizer& optimizer);
+  // A loose tensor; on load it must have the member's shape and is copied into it.
+  void tensor(const std::string& name, torch::Tensor& member);
+  // Doubles kept as one float64 tensor; on load there must be as many.
+  void doubles(const std::string& name, std::span<double> values);
+  // An object with write(std::ostream&) const and read(std::istream&), as one binary blob.
+  template <class T>
+  void blob(const std::string& name, T& member) {
+    if (writer_) {
+      std::ostringstream out;
+      member.write(out);
+      writer_->add_blob(name, out.str());
+    } else {
+      std::istringstream in(reader_->blob(name));
+      member.read(in);
+    }
+  }
+  void rng(const std::string& name, Rng& member);
+
+ private:
+  const nlohmann::json& manifest_at(const std::string& key) const;
+
+  CheckpointWriter* writer_ = nullptr;
+  CheckpointReader* reader_ = nullptr;
 };
 
 // Makes the complete folder `staged` visible as `dir` in one atomic step (renameat2 with

@@ -37,6 +37,8 @@
 
 namespace ssmc::drl {
 
+class CheckpointMembers;
+
 class SacAgent final : public Agent {
  public:
   // transformer = true builds TransSAC (encoder, and the MAB scheme when config.mab).
@@ -63,6 +65,8 @@ class SacAgent final : public Agent {
   std::uint64_t gradient_steps_done() const { return gradient_steps_; }
 
  private:
+  // Every checkpointed member, once: save() walks it with a writer, load() with a reader.
+  void members(CheckpointMembers& m);
   torch::Tensor features(const torch::Tensor& tokens_or_obs, const torch::Tensor& padding,
                          bool target);
   torch::Tensor act_features(const torch::Tensor& observation);
