@@ -19,6 +19,7 @@ set(ssmc_experiments_sources
   src/cell_kinds.cpp
   src/cell_execution.cpp
   src/result_store.cpp
+  src/sweep_ledger.cpp
   src/sweep.cpp
   src/sweep_mpi.cpp
   src/report.cpp

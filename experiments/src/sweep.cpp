@@ -19,13 +19,12 @@
 
 #include "ssmc/experiments/cell.hpp"
 #include "ssmc/experiments/detail/cell_execution.hpp"
+#include "ssmc/experiments/detail/sweep_ledger.hpp"
 #include "ssmc/experiments/result_store.hpp"
 
 namespace ssmc::experiments {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // Each worker thread reads the database on its own connection, to skip cells that another sweep
 // on the same file finished after this one started; a failure to read only costs the skip (the
@@ -74,41 +73,14 @@ struct Finished {
   bool done_elsewhere = false;
 };
 
-// The line of a committed cell: "[k/n] cell state (elapsed, ETA)".
-void log_finished(std::ostream& log, const Finished& f, std::size_t position, std::size_t total,
-                  Clock::time_point start, std::size_t committed, std::size_t remaining) {
-  const std::string state = f.done_elsewhere ? "done by another sweep"
-                            : f.execution.record.done
-                                ? fmt::format("done in {:.2f} s", f.execution.record.wall_s)
-                                : "FAILED: " + f.execution.record.error;
-  log << fmt::format(
-      "[{}/{}] {} {} ({})\n", position, total, detail::describe(*f.cell), state,
-      detail::progress_note(std::chrono::duration<double>(Clock::now() - start).count(), committed,
-                            remaining));
-  log.flush();
-}
-
 SweepSummary sweep_cells(const Study& study, const std::vector<Cell>& cells, ResultStore& store,
-                         const SweepOptions& options, Clock::time_point start) {
-  store.register_experiment(study, cells.size());
-  const auto done = store.done_keys(study.experiment());
-
-  SweepSummary summary;
-  summary.cells = cells.size();
-  std::vector<const Cell*> pending;
-  for (const auto& cell : cells) {
-    if (done.count(cell.key))
-      ++summary.already_done;
-    else
-      pending.push_back(&cell);
-  }
+                         const SweepOptions& options) {
+  detail::SweepLedger ledger(study, cells, store, options);
+  const std::vector<std::size_t>& pending = ledger.pending();
   const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t jobs =
       std::min(options.jobs == 0 ? cores : options.jobs, std::max<std::size_t>(1, pending.size()));
-  if (options.log)
-    *options.log << fmt::format("{}: {} cells, {} done before, {} to run on {} worker(s)\n",
-                                study.experiment(), cells.size(), summary.already_done,
-                                pending.size(), jobs);
+  ledger.announce(fmt::format("{} worker(s)", jobs));
 
   std::mutex mutex;
   std::condition_variable ready;
@@ -124,10 +96,10 @@ SweepSummary sweep_cells(const Study& study, const std::vector<Cell>& cells, Res
     boost::asio::post(pool, [&, k] {
       if (stop) return;
       ++started;
+      const Cell& cell = cells[pending[k]];
       const std::size_t id = readers.this_worker();
-      Finished f{pending[k], {}, readers.done_elsewhere(id, pending[k]->key)};
-      if (!f.done_elsewhere)
-        f.execution = detail::execute(*pending[k], fmt::format("thread {}", id));
+      Finished f{&cell, {}, readers.done_elsewhere(id, cell.key)};
+      if (!f.done_elsewhere) f.execution = detail::execute(cell, fmt::format("thread {}", id));
       {
         std::lock_guard lock(mutex);
         finished.push_back(std::move(f));
@@ -136,9 +108,8 @@ SweepSummary sweep_cells(const Study& study, const std::vector<Cell>& cells, Res
     });
 
   // This thread commits the finished cells in the order they finish.
-  std::size_t committed = 0;
   try {
-    for (; committed < pending.size(); ++committed) {
+    while (ledger.committed() < pending.size()) {
       Finished f;
       {
         std::unique_lock lock(mutex);
@@ -146,56 +117,37 @@ SweepSummary sweep_cells(const Study& study, const std::vector<Cell>& cells, Res
         f = std::move(finished.front());
         finished.pop_front();
       }
-      const auto* result = f.execution.result ? &*f.execution.result : nullptr;
-      if (f.done_elsewhere || !store.commit(*f.cell, result, f.execution.record)) {
-        ++summary.done_elsewhere;
-      } else if (f.execution.record.done) {
-        ++summary.done;
-      } else {
-        ++summary.failed;
-      }
-      if (options.log)
-        log_finished(*options.log, f, summary.already_done + committed + 1, cells.size(), start,
-                     committed + 1, pending.size() - committed - 1);
+      ledger.commit(*f.cell, f.execution, f.done_elsewhere);
     }
   } catch (const std::exception& e) {
     stop = true;
-    if (options.log) {
-      *options.log << fmt::format("sweep stopping: {}; no new cell starts\n", e.what());
-      options.log->flush();
-    }
+    ledger.log_stopping(e, "no new cell starts");
     pool.join();  // each worker ends the cell it is running; the tasks left see `stop`
-    if (options.log)
-      *options.log << fmt::format(
-          "sweep stopped: {} committed, {} finished cell(s) not stored, {} cell(s) not started\n",
-          committed, started - committed, pending.size() - started);
+    ledger.log_stopped(started - ledger.committed(), pending.size() - started);
     throw;
   }
   pool.join();
-  summary.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
-  return summary;
+  return ledger.finish();
 }
 
 }  // namespace
 
 SweepSummary run_sweep(const Study& study, const std::filesystem::path& database,
                        const SweepOptions& options) {
-  const auto start = Clock::now();
   std::vector<std::string> skipped;
   const std::vector<Cell> cells = expand_cells(study, &skipped);
   if (options.log)
     for (const auto& line : skipped) *options.log << line << "\n";
   ResultStore store = ResultStore::open_or_create(database);
-  return sweep_cells(study, cells, store, options, start);
+  return sweep_cells(study, cells, store, options);
 }
 
 SweepSummary run_sweep(const Study& study, ResultStore& store, const SweepOptions& options) {
-  const auto start = Clock::now();
   std::vector<std::string> skipped;
   const std::vector<Cell> cells = expand_cells(study, &skipped);
   if (options.log)
     for (const auto& line : skipped) *options.log << line << "\n";
-  return sweep_cells(study, cells, store, options, start);
+  return sweep_cells(study, cells, store, options);
 }
 
 bool launched_under_mpi() {

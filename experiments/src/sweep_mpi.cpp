@@ -19,6 +19,7 @@
 
 #include "ssmc/experiments/cell.hpp"
 #include "ssmc/experiments/detail/cell_execution.hpp"
+#include "ssmc/experiments/detail/sweep_ledger.hpp"
 #include "ssmc/experiments/result_store.hpp"
 #include "ssmc/experiments/sweep.hpp"
 
@@ -248,68 +249,31 @@ SweepSummary run_remote_worker(const std::vector<Cell>& cells, int rank) {
 }
 
 // Rank 0: owns the store, hands out the pending cells one at a time to the remote ranks and to its
-// own LocalWorker, and commits every result as it arrives.
+// own LocalWorker, and commits every result as it arrives (through the ledger the thread runner
+// uses too).
 class Coordinator {
  public:
   Coordinator(const Study& study, const std::vector<Cell>& cells, ResultStore& store,
               const SweepOptions& options, int ranks)
-      : cells_(cells), store_(store), options_(options), active_(ranks - 1) {
-    summary_.cells = cells.size();
-    store.register_experiment(study, cells.size());
-    const auto done = store.done_keys(study.experiment());
-    for (std::size_t k = 0; k < cells.size(); ++k) {
-      if (done.count(cells[k].key))
-        ++summary_.already_done;
-      else
-        pending_.push_back(k);
-    }
-    if (options.log)
-      *options.log << fmt::format(
-          "{}: {} cells, {} done before, {} to run on {} MPI rank(s), rank 0 included\n",
-          study.experiment(), cells.size(), summary_.already_done, pending_.size(), ranks);
+      : cells_(cells), store_(store), ledger_(study, cells, store, options), active_(ranks - 1) {
+    ledger_.announce(fmt::format("{} MPI rank(s), rank 0 included", ranks));
   }
 
   SweepSummary run();
 
  private:
-  void store_result(const Cell& cell, const RunRecord& record, const CellResult* result);
   long long handle(const std::function<void()>& store_it, bool has_result);
   void on_local(std::pair<std::size_t, detail::Execution>& finished);
   bool poll_remote();
 
   const std::vector<Cell>& cells_;
   ResultStore& store_;
-  const SweepOptions& options_;
-  const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-  SweepSummary summary_;
-  std::vector<std::size_t> pending_;
-  std::size_t next_ = 0, committed_ = 0, not_stored_ = 0;
+  detail::SweepLedger ledger_;
+  std::size_t next_ = 0, not_stored_ = 0;
   int active_;  // remote workers still to be told to stop
   std::exception_ptr failure_;
   std::optional<LocalWorker> local_;
 };
-
-void Coordinator::store_result(const Cell& cell, const RunRecord& record,
-                               const CellResult* result) {
-  const bool stored = store_.commit(cell, result, record);
-  if (!stored)
-    ++summary_.done_elsewhere;
-  else
-    (record.done ? summary_.done : summary_.failed)++;
-  ++committed_;
-  if (!options_.log) return;
-  *options_.log << fmt::format(
-      "[{}/{}] {} {} ({}; {})\n", summary_.already_done + committed_, cells_.size(),
-      detail::describe(cell),
-      !stored       ? "done by another sweep"
-      : record.done ? fmt::format("done in {:.2f} s", record.wall_s)
-                    : "FAILED: " + record.error,
-      record.worker,
-      detail::progress_note(
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(),
-          committed_, pending_.size() - committed_));
-  options_.log->flush();
-}
 
 // Every result goes through here: stored unless a commit failed before, then the next cell (or
 // -1: stop). A failed commit (disk full, read-only, ...) stops the sweep: every worker gets the
@@ -319,30 +283,26 @@ long long Coordinator::handle(const std::function<void()>& store_it, bool has_re
     if (has_result) ++not_stored_;
     return -1;
   }
+  const std::vector<std::size_t>& pending = ledger_.pending();
   try {
     if (has_result) store_it();
     // Skip cells another sweep finished meanwhile; the root owns the store, so it asks.
-    while (next_ < pending_.size() && store_.is_done(cells_[pending_[next_]].key)) {
+    while (next_ < pending.size() && store_.is_done(cells_[pending[next_]].key)) {
       ++next_;
-      ++summary_.done_elsewhere;
+      ledger_.skipped_elsewhere();
     }
-    if (next_ < pending_.size()) return static_cast<long long>(pending_[next_++]);
+    if (next_ < pending.size()) return static_cast<long long>(pending[next_++]);
   } catch (const std::exception& e) {
     failure_ = std::current_exception();
     if (has_result) ++not_stored_;
-    if (options_.log) {
-      *options_.log << fmt::format(
-          "sweep stopping: {}; no worker gets another cell, waiting for those running\n", e.what());
-      options_.log->flush();
-    }
+    ledger_.log_stopping(e, "no worker gets another cell, waiting for those running");
   }
   return -1;
 }
 
 void Coordinator::on_local(std::pair<std::size_t, detail::Execution>& finished) {
   auto& [index, e] = finished;
-  const long long again = handle(
-      [&] { store_result(cells_.at(index), e.record, e.result ? &*e.result : nullptr); }, true);
+  const long long again = handle([&] { ledger_.commit(cells_.at(index), e); }, true);
   if (again >= 0) local_->start(static_cast<std::size_t>(again));
 }
 
@@ -356,8 +316,8 @@ bool Coordinator::poll_remote() {
   const std::string text = receive_text(from, tag_result);
   const long long index = handle(
       [&] {
-        const FinishedCell f = finished_cell_from_json(nlohmann::json::parse(text));
-        store_result(cells_.at(f.index), f.record, f.result ? &*f.result : nullptr);
+        FinishedCell f = finished_cell_from_json(nlohmann::json::parse(text));
+        ledger_.commit(cells_.at(f.index), detail::Execution{std::move(f.result), f.record});
       },
       !text.empty());
   check(MPI_Send(&index, 1, MPI_LONG_LONG, from, tag_work, MPI_COMM_WORLD), "send");
@@ -388,15 +348,10 @@ SweepSummary Coordinator::run() {
   }
   local_.reset();
   if (failure_) {
-    if (options_.log)
-      *options_.log << fmt::format(
-          "sweep stopped: {} committed, {} finished cell(s) not stored, {} cell(s) not started\n",
-          committed_, not_stored_, pending_.size() - next_);
+    ledger_.log_stopped(not_stored_, ledger_.pending().size() - next_);
     std::rethrow_exception(failure_);
   }
-  summary_.wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  return summary_;
+  return ledger_.finish();
 }
 
 }  // namespace

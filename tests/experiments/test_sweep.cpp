@@ -77,7 +77,8 @@ TEST_CASE("a sweep killed mid-run resumes: finished cells are kept, the end equa
   INFO(log);
   CHECK_THAT(log, Catch::Contains(std::to_string(kept) + " done before"));
   CHECK_THAT(log, Catch::Contains(std::to_string(80 - kept) + " run now"));
-  CHECK_THAT(log, Catch::Contains("(elapsed "));  // each finished cell: elapsed time and ETA
+  // Each finished cell: its worker, the elapsed time and the ETA.
+  CHECK_THAT(log, Catch::Contains("(thread 0; elapsed "));
   CHECK_THAT(log, Catch::Contains(", ETA "));
   CHECK(done_runs(db) == 80);
   CHECK(canonical_dump(db) == clean_dump(dir, text));

@@ -1,0 +1,71 @@
+#include "ssmc/experiments/detail/sweep_ledger.hpp"
+
+#include <fmt/format.h>
+
+#include <ostream>
+
+namespace ssmc::experiments::detail {
+
+SweepLedger::SweepLedger(const Study& study, const std::vector<Cell>& cells, ResultStore& store,
+                         const SweepOptions& options)
+    : cells_(cells), store_(store), options_(options), experiment_(study.experiment()) {
+  store.register_experiment(study, cells.size());
+  const auto done = store.done_keys(experiment_);
+  summary_.cells = cells.size();
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    if (done.count(cells[k].key))
+      ++summary_.already_done;
+    else
+      pending_.push_back(k);
+  }
+}
+
+void SweepLedger::announce(const std::string& workers) const {
+  if (!options_.log) return;
+  *options_.log << fmt::format("{}: {} cells, {} done before, {} to run on {}\n", experiment_,
+                               cells_.size(), summary_.already_done, pending_.size(), workers);
+  options_.log->flush();
+}
+
+void SweepLedger::commit(const Cell& cell, const Execution& e, bool done_elsewhere) {
+  const CellResult* result = e.result ? &*e.result : nullptr;
+  const bool stored = !done_elsewhere && store_.commit(cell, result, e.record);
+  if (!stored)
+    ++summary_.done_elsewhere;
+  else
+    (e.record.done ? summary_.done : summary_.failed)++;
+  ++committed_;
+  if (!options_.log) return;
+  const std::string state = !stored         ? "done by another sweep"
+                            : e.record.done ? fmt::format("done in {:.2f} s", e.record.wall_s)
+                                            : "FAILED: " + e.record.error;
+  const double elapsed_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  *options_.log << fmt::format("[{}/{}] {} {} ({}{})\n", summary_.already_done + committed_,
+                               cells_.size(), describe(cell), state,
+                               e.record.worker.empty() ? "" : e.record.worker + "; ",
+                               progress_note(elapsed_s, committed_, pending_.size() - committed_));
+  options_.log->flush();
+}
+
+void SweepLedger::log_stopping(const std::exception& what, const std::string& then) const {
+  if (!options_.log) return;
+  *options_.log << fmt::format("sweep stopping: {}; {}\n", what.what(), then);
+  options_.log->flush();
+}
+
+void SweepLedger::log_stopped(std::size_t not_stored, std::size_t not_started) const {
+  if (!options_.log) return;
+  *options_.log << fmt::format(
+      "sweep stopped: {} committed, {} finished cell(s) not stored, {} cell(s) not started\n",
+      committed_, not_stored, not_started);
+  options_.log->flush();
+}
+
+SweepSummary SweepLedger::finish() {
+  summary_.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  return summary_;
+}
+
+}  // namespace ssmc::experiments::detail
