@@ -245,14 +245,10 @@ void apply_variant(const toml::table& table, const std::string& variant, const s
         const std::string label(entry.first.str());
         const std::string key = fmt::format("{}.{}", at, label);
         const bool options = name == "options";
-        SolverSpec& spec =
-            solver_of_label(study, label, source, key,
-                            options ? "expected a table of options of a [[solver]] label"
-                                    : "expected a table of option axes of a [[solver]] label");
-        if (!entry.second.is_table())
-          fail(source, key,
-               options ? "expected a table of options of a [[solver]] label"
-                       : "expected a table of option axes of a [[solver]] label");
+        const std::string rule = options ? "expected a table of options of a [[solver]] label"
+                                         : "expected a table of option axes of a [[solver]] label";
+        SolverSpec& spec = solver_of_label(study, label, source, key, rule);
+        if (!entry.second.is_table()) fail(source, key, rule);
         if (options) {
           merge_into(spec.variant_options, to_json(entry.second));
         } else {

@@ -256,10 +256,6 @@ void CheckpointReader::require(const std::string& key, const nlohmann::json& val
                     manifest_.contains(key) ? manifest_.at(key).dump() : "none", value.dump()));
 }
 
-const std::filesystem::path& CheckpointMembers::dir() const {
-  return writer_ ? writer_->dir() : reader_->dir();
-}
-
 void CheckpointMembers::fixed(const std::string& key, const nlohmann::json& value) {
   if (writer_)
     writer_->manifest()[key] = value;

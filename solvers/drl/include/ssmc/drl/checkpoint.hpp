@@ -78,7 +78,6 @@ class CheckpointMembers {
   explicit CheckpointMembers(CheckpointWriter& writer) : writer_(&writer) {}
   explicit CheckpointMembers(CheckpointReader& reader) : reader_(&reader) {}
   bool loading() const { return reader_ != nullptr; }
-  const std::filesystem::path& dir() const;
 
   // A size or setting the agent was built with: written; on load it must be equal (require).
   void fixed(const std::string& key, const nlohmann::json& value);
