@@ -394,6 +394,13 @@ bool ResultStore::commit(const Cell& cell, const CellResult* result, const RunRe
   return classified(path(), "write", [&] { return write_run(cell, result, record); });
 }
 
+void ResultStore::checkpoint() {
+  classified(path(), "write", [&] {
+    auto st = db_.prepare("PRAGMA wal_checkpoint(PASSIVE)");
+    st.step();
+  });
+}
+
 bool ResultStore::write_run(const Cell& cell, const CellResult* result, const RunRecord& record) {
   detail::Transaction tx(db_);
   if (is_done(cell.key)) return false;

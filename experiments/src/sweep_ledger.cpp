@@ -35,6 +35,10 @@ void SweepLedger::commit(const Cell& cell, const Execution& e, bool done_elsewhe
   else
     (e.record.done ? summary_.done : summary_.failed)++;
   ++committed_;
+  if (stored) {
+    work_since_checkpoint_s_ += e.record.wall_s;
+    if (work_since_checkpoint_s_ >= options_.checkpoint_after_s) checkpoint();
+  }
   if (!options_.log) return;
   const std::string state = !stored         ? "done by another sweep"
                             : e.record.done ? fmt::format("done in {:.2f} s", e.record.wall_s)
@@ -46,6 +50,21 @@ void SweepLedger::commit(const Cell& cell, const Execution& e, bool done_elsewhe
                                e.record.worker.empty() ? "" : e.record.worker + "; ",
                                progress_note(elapsed_s, committed_, pending_.size() - committed_));
   options_.log->flush();
+}
+
+void SweepLedger::checkpoint() {
+  // The runs are committed whether or not this succeeds (they are in the -wal file then), so a
+  // failure is said and the sweep goes on; a place that refuses writes fails the next commit.
+  try {
+    store_.checkpoint();
+    work_since_checkpoint_s_ = 0.0;
+  } catch (const std::exception& e) {
+    if (options_.log) {
+      *options_.log << fmt::format("checkpoint of {} failed: {}; its runs stay in the -wal file\n",
+                                   store_.path().string(), e.what());
+      options_.log->flush();
+    }
+  }
 }
 
 void SweepLedger::log_stopping(const std::exception& what, const std::string& then) const {
@@ -63,6 +82,7 @@ void SweepLedger::log_stopped(std::size_t not_stored, std::size_t not_started) c
 }
 
 SweepSummary SweepLedger::finish() {
+  if (work_since_checkpoint_s_ > 0.0) checkpoint();
   summary_.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   return summary_;

@@ -8,6 +8,7 @@
 #include "ssmc/experiments/cell.hpp"
 #include "ssmc/experiments/cell_kinds.hpp"
 #include "ssmc/experiments/result_store.hpp"
+#include "ssmc/experiments/sweep.hpp"
 
 using namespace ssmc::experiments;
 using namespace ssmc::experiments::testing;
@@ -253,4 +254,32 @@ TEST_CASE("a store that cannot be created says why, not that a file is corrupt",
     CHECK_THAT(e.what(), Catch::StartsWith("cannot create " + missing_dir.string() + ": "));
     CHECK_THAT(e.what(), !Catch::Contains("corrupt"));
   }
+}
+
+TEST_CASE("a checkpoint puts committed runs in the .db file itself; a sweep ends with one",
+          "[store]") {
+  TempDir dir("checkpoint");
+  const Study study =
+      parse_study(small_study("checkpoint", 1, false), "checkpoint.toml", StudyVariant::full);
+  const auto cells = expand_cells(study);
+  ResultStore store = ResultStore::open_or_create(dir / "r.db");
+  store.register_experiment(study, cells.size());
+  const CellResult result = run_cell(cells[0]);
+  REQUIRE(store.commit(cells[0], &result, RunRecord{}));
+  // What a user gets who copies the .db file alone while the store is open (or whose -wal file
+  // is lost): the commit is not in it yet, so this test can tell a checkpoint from none.
+  const auto copy_alone = [&](const std::string& name) {
+    std::filesystem::copy_file(dir / "r.db", dir / name);
+    return done_runs(dir / name);
+  };
+  CHECK(copy_alone("before.db") == 0);
+  store.checkpoint();
+  CHECK(copy_alone("after.db") == 1);
+
+  SweepOptions options;
+  options.jobs = 1;
+  options.checkpoint_after_s = 1e9;  // never mid-sweep: the end of the sweep checkpoints
+  const SweepSummary summary = run_sweep(study, store, options);
+  CHECK(summary.done == cells.size() - 1);
+  CHECK(copy_alone("swept.db") == static_cast<long long>(cells.size()));
 }

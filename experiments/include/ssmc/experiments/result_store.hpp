@@ -135,6 +135,11 @@ class ResultStore {
   // A failed run is replaced by a later attempt. A write the place refuses (disk full, read-only)
   // is a StorageError; nothing of the run is kept then.
   bool commit(const Cell& cell, const CellResult* result, const RunRecord& record);
+  // Copies the committed runs from the -wal file into the database file and syncs both (SQLite's
+  // passive checkpoint: readers are not waited for). A commit alone lives in the -wal file until
+  // SQLite's own checkpoint at about 4 MB; a copy of the .db file made before then, or a -wal
+  // file lost beside it, loses those runs.
+  void checkpoint();
   std::vector<ExperimentStatus> status();
 
   // Reading an experiment back (every query of the schema lives in result_store.cpp).

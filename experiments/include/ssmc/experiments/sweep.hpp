@@ -14,6 +14,10 @@ namespace ssmc::experiments {
 struct SweepOptions {
   std::size_t jobs = 0;         // worker threads; 0: the number of cores
   std::ostream* log = nullptr;  // one line per finished cell when set
+  // The database file itself is brought up to date (ResultStore::checkpoint) once the cells
+  // committed since the last time took this many seconds of work together: a lost -wal file or
+  // a copy of the .db file taken mid-sweep then costs at most about this much computing.
+  double checkpoint_after_s = 1.0;
 };
 
 struct SweepSummary {

@@ -29,7 +29,8 @@ class SweepLedger {
   void announce(const std::string& workers) const;
   // Stores one finished cell, or counts it as done by another sweep when `done_elsewhere` (a
   // worker saw it finished) or when the store already holds it; then its log line. Throws what
-  // the commit throws (disk full, read-only, ...).
+  // the commit throws (disk full, read-only, ...). Checkpoints the store as
+  // SweepOptions::checkpoint_after_s says.
   void commit(const Cell& cell, const Execution& execution, bool done_elsewhere = false);
   // A cell skipped before it ran because another sweep finished it meanwhile.
   void skipped_elsewhere() { ++summary_.done_elsewhere; }
@@ -38,10 +39,12 @@ class SweepLedger {
   void log_stopping(const std::exception& what, const std::string& then) const;
   // "sweep stopped: C committed, F finished cell(s) not stored, N cell(s) not started".
   void log_stopped(std::size_t not_stored, std::size_t not_started) const;
-  // The summary, with the wall time since the ledger was made.
+  // The summary, with the wall time since the ledger was made; checkpoints what is left.
   SweepSummary finish();
 
  private:
+  void checkpoint();
+
   const std::vector<Cell>& cells_;
   ResultStore& store_;
   const SweepOptions& options_;
@@ -50,6 +53,7 @@ class SweepLedger {
   std::vector<std::size_t> pending_;
   SweepSummary summary_;
   std::size_t committed_ = 0;
+  double work_since_checkpoint_s_ = 0.0;
 };
 
 }  // namespace ssmc::experiments::detail
