@@ -11,7 +11,7 @@ packages=(
   libboost-dev libboost-math-dev libboost-mpi-dev libboost-serialization-dev
   libopenmpi-dev openmpi-bin
   catch2
-  libtorch-dev libopenblas0-openmp
+  libtorch-dev libopenblas0-openmp libblas-dev
   libpagmo-dev
   libbenchmark-dev
   libsqlite3-dev sqlite3

@@ -33,9 +33,10 @@ Sizes ssmc_sizes() {
   return sizes;
 }
 
-AgentConfig paper_config(const std::string& algorithm, std::int64_t model_dim,
-                         std::int64_t window) {
+AgentConfig paper_config(const std::string& algorithm, std::int64_t model_dim, std::int64_t window,
+                         bool fused_heads = true) {
   AgentConfig c;
+  c.fused_heads = fused_heads;
   c.algorithm = algorithm;
   c.warmup_steps = 0;
   c.model_dim = model_dim;
@@ -60,12 +61,13 @@ void fill(Agent& agent, const Sizes& s, std::size_t transitions) {
   }
 }
 
-// One gradient step per iteration (SAC, TransSAC).
-void BM_SacGradientStep(benchmark::State& state, std::string algorithm) {
+// One gradient step per iteration (SAC, TransSAC); fused_heads false: the heads on LibTorch
+// autograd, as before the fused heads.
+void BM_SacGradientStep(benchmark::State& state, std::string algorithm, bool fused_heads) {
   pin_threads();
   const Sizes s = ssmc_sizes();
-  auto agent = make_agent(paper_config(algorithm, state.range(0), state.range(1)), s.observation,
-                          s.action, s.reward);
+  auto agent = make_agent(paper_config(algorithm, state.range(0), state.range(1), fused_heads),
+                          s.observation, s.action, s.reward);
   fill(*agent, s, 4000);
   auto& sac = dynamic_cast<SacAgent&>(*agent);
   for (auto _ : state) benchmark::DoNotOptimize(sac.gradient_step());
@@ -105,12 +107,17 @@ void BM_Decision(benchmark::State& state, std::string algorithm) {
 
 int main(int argc, char** argv) {
   pin_threads();
-  benchmark::RegisterBenchmark("SacGradientStep/sac", BM_SacGradientStep, std::string("sac"))
+  benchmark::RegisterBenchmark("SacGradientStep/sac", BM_SacGradientStep, std::string("sac"), true)
       ->Args({32, 4})
       ->Unit(benchmark::kMillisecond);
+  for (const char* name : {"sac", "transsac"})
+    benchmark::RegisterBenchmark(fmt::format("SacGradientStep/{}-autograd", name).c_str(),
+                                 BM_SacGradientStep, std::string(name), false)
+        ->Args({32, 4})
+        ->Unit(benchmark::kMillisecond);
   // TransSAC: the d_model x window grid behind the choice in docs/drl.md.
   auto* t = benchmark::RegisterBenchmark("SacGradientStep/transsac", BM_SacGradientStep,
-                                         std::string("transsac"));
+                                         std::string("transsac"), true);
   for (std::int64_t d : {16, 32, 64})
     for (std::int64_t k : {4, 8, 16}) t->Args({d, k});
   t->Unit(benchmark::kMillisecond);
@@ -126,6 +133,11 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark(("AgentStep/" + name).c_str(), BM_AgentStep, name)
         ->Unit(benchmark::kMillisecond);
   benchmark::Initialize(&argc, argv);
+  // The sizes, for bench/drl/compare_pytorch.py's copy of the update (in the JSON "context").
+  const Sizes s = ssmc_sizes();
+  benchmark::AddCustomContext("observation_size", std::to_string(s.observation));
+  benchmark::AddCustomContext("action_size", std::to_string(s.action));
+  benchmark::AddCustomContext("reward_size", std::to_string(s.reward));
   std::cerr << fmt::format("BLAS: {}; torch threads {}\n", blas_config(), torch::get_num_threads());
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

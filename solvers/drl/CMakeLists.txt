@@ -1,6 +1,9 @@
 # ssmc::drl — deep-RL agents on Debian's LibTorch (SAC, TransSAC, DDPG, TD3, PPO), their trainer and CLI.
 # GLOBAL: the tests and benchmarks in other directories link the imported torch targets too.
 find_package(Torch REQUIRED GLOBAL)
+# cblas_sgemm for the fused SAC heads (fused_mlp.cpp): the same libblas.so.3 LibTorch calls, which
+# scripts/install-deps.sh points at OpenBLAS.
+find_package(BLAS REQUIRED)
 
 file(GLOB ssmc_drl_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 list(FILTER ssmc_drl_sources EXCLUDE REGEX ".*/cli\\.cpp$")
@@ -10,7 +13,7 @@ target_include_directories(ssmc_drl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOU
                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ssmc_drl
   PUBLIC ssmc::core ssmc::pareto ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json
-  PRIVATE fmt::fmt ${CMAKE_DL_LIBS} ssmc_warnings)
+  PRIVATE fmt::fmt ${CMAKE_DL_LIBS} ${BLAS_LIBRARIES} ssmc_warnings)
 target_compile_options(ssmc_drl PRIVATE -Wno-unused-parameter)
 if(SSMC_PRECOMPILE_TORCH)
   target_precompile_headers(ssmc_drl PRIVATE <torch/torch.h>)

@@ -32,6 +32,8 @@ void AgentConfig::describe(FieldList& f) {
   f.integer("gradient_steps", gradient_steps, "gradient steps per round", 1);
   f.positive("alpha", alpha, "entropy temperature (initial when alpha_auto)");
   f.flag("alpha_auto", alpha_auto, "tune alpha to the target entropy");
+  f.flag("fused_heads", fused_heads,
+         "SAC/TransSAC: gradients by hand-written BLAS passes (false: LibTorch autograd)");
   f.real("target_entropy_per_action", target_entropy_per_action, "target entropy / |A|");
   f.reals("weights", weights, "objective weights tau (empty: equal)", 0.0, 1.0);
   f.flag("weight_conditioned", weight_conditioned, "tau as network input, drawn per episode");

@@ -299,10 +299,40 @@ UpdateStats SacAgent::maybe_update(std::uint64_t env_step) {
 }
 
 std::array<double, 5> SacAgent::gradient_step() {
-  const auto b = config_.batch_size;
-  const std::vector<std::size_t> slots = buffer_.sample_slots(std::size_t(b), rng_);
+  const std::vector<std::size_t> slots =
+      buffer_.sample_slots(std::size_t(config_.batch_size), rng_);
   const ReplayBatch batch = buffer_.gather(slots);
+  const double alpha = std::exp(log_alpha_);
+  const HeadLosses losses =
+      config_.fused_heads ? fused_step(slots, batch, alpha) : autograd_step(slots, batch, alpha);
 
+  double alpha_loss_value = 0.0;
+  if (config_.alpha_auto) {
+    // Loss -log(alpha) (mean log pi + target entropy); its gradient needs no autograd.
+    const double entropy_gap = losses.log_prob_mean + target_entropy_;
+    alpha_loss_value = -log_alpha_ * entropy_gap;
+    alpha_optimizer_.step(log_alpha_, -entropy_gap);
+  }
+
+  // V-hat and the target encoder: the first groups of the critics' range (the encoder's
+  // positional table is a constant buffer, equal in both since the hard update).
+  soft_update(target_parameters_.data(), critic_parameters_.groups(0, transformer_ ? 1 : 0),
+              config_.soft_update);
+  ++gradient_steps_;
+  return {losses.critic, losses.actor, alpha_loss_value, alpha, losses.q_min_mean};
+}
+
+torch::Tensor SacAgent::step_weights(torch::Tensor& x, torch::Tensor& x_next, std::int64_t rows) {
+  if (condition_size_ == 0) return to_tensor(weights_);
+  const torch::Tensor w = condition(rows);
+  x = torch::cat({x, w}, -1);
+  x_next = torch::cat({x_next, w}, -1);
+  return w;
+}
+
+SacAgent::HeadLosses SacAgent::autograd_step(const std::vector<std::size_t>& slots,
+                                             const ReplayBatch& batch, double alpha) {
+  const auto b = static_cast<std::int64_t>(slots.size());
   torch::Tensor x, x_next;
   if (transformer_) {
     torch::Tensor tokens, padding;
@@ -315,22 +345,14 @@ std::array<double, 5> SacAgent::gradient_step() {
     x = features(batch.observation, {}, false);
     x_next = features(batch.next_observation, {}, true);
   }
-  torch::Tensor w;
-  if (condition_size_ > 0) {
-    w = condition(b);
-    x = torch::cat({x, w}, -1);
-    x_next = torch::cat({x_next, w}, -1);
-  } else {
-    w = to_tensor(weights_);
-  }
+  const torch::Tensor w = step_weights(x, x_next, b);
+  const torch::Tensor noise = standard_normal({b, static_cast<std::int64_t>(action_size_)}, rng_);
   const torch::Tensor x_detached = x.detach();
-  const double alpha = std::exp(log_alpha_);
 
   // Policy (Eq. 24), on the critics before this step's update.
   const auto out = actor_->forward(x_detached).chunk(2, -1);
   const torch::Tensor log_std = out[1].clamp(log_std_min, log_std_max);
-  const TanhGaussianSample pi =
-      tanh_gaussian_sample(out[0], log_std, standard_normal(out[0].sizes(), rng_));
+  const TanhGaussianSample pi = tanh_gaussian_sample(out[0], log_std, noise);
   // The critics enter as constants: the loss reaches the actor through the actions only.
   const torch::Tensor q_pi = q_->forward({x_detached, pi.action}, /*frozen=*/true);  // [2, B, M]
   const torch::Tensor q_min = std::get<0>(scalarise(q_pi, w).min(0));
@@ -355,22 +377,67 @@ std::array<double, 5> SacAgent::gradient_step() {
   critic_parameters_.zero_grad();
   critic_loss.backward();
   critic_optimizer_->step();
-
-  double alpha_loss_value = 0.0;
-  if (config_.alpha_auto) {
-    // Loss -log(alpha) (mean log pi + target entropy); its gradient needs no autograd.
-    const double entropy_gap = log_prob.mean().item<double>() + target_entropy_;
-    alpha_loss_value = -log_alpha_ * entropy_gap;
-    alpha_optimizer_.step(log_alpha_, -entropy_gap);
-  }
-
-  // V-hat and the target encoder: the first groups of the critics' range (the encoder's
-  // positional table is a constant buffer, equal in both since the hard update).
-  soft_update(target_parameters_.data(), critic_parameters_.groups(0, transformer_ ? 1 : 0),
-              config_.soft_update);
-  ++gradient_steps_;
-  return {critic_loss.item<double>(), actor_loss.item<double>(), alpha_loss_value, alpha,
+  return {critic_loss.item<double>(), actor_loss.item<double>(), log_prob.mean().item<double>(),
           q_min.detach().mean().item<double>()};
+}
+
+SacAgent::HeadLosses SacAgent::fused_step(const std::vector<std::size_t>& slots,
+                                          const ReplayBatch& batch, double alpha) {
+  // The same draws in the same order as autograd_step: the batch, the weights, the noise.
+  const auto b = static_cast<std::int64_t>(slots.size());
+  torch::Tensor x, x_next;
+  torch::Tensor windows, windows_next, padding, padding_next;
+  if (transformer_) {
+    torch::Tensor tokens, pad;
+    gather_windows(slots, tokens, pad);
+    const auto k = config_.window, obs = static_cast<std::int64_t>(observation_size_);
+    const torch::Tensor normalised =
+        torch::cat({normaliser_.normalise(tokens.narrow(-1, 0, obs)),
+                    tokens.narrow(-1, obs, static_cast<std::int64_t>(action_size_))},
+                   -1);
+    windows = normalised.narrow(1, 0, k).contiguous();
+    windows_next = normalised.narrow(1, 1, k).contiguous();
+    padding = pad.narrow(1, 0, k).contiguous();
+    padding_next = pad.narrow(1, 1, k).contiguous();
+    fused_encoder_.bind(*encoder_);
+    fused_target_encoder_.bind(*encoder_target_);
+    const float* e = fused_encoder_.forward(windows.data_ptr<float>(), padding.data_ptr<bool>(),
+                                            static_cast<int>(b));
+    const float* e_next = fused_target_encoder_.forward(
+        windows_next.data_ptr<float>(), padding_next.data_ptr<bool>(), static_cast<int>(b));
+    x = torch::from_blob(const_cast<float*>(e), {b, feature_size_});
+    x_next = torch::from_blob(const_cast<float*>(e_next), {b, feature_size_});
+  } else {
+    x = features(batch.observation, {}, false).contiguous();
+    x_next = features(batch.next_observation, {}, true).contiguous();
+  }
+  const torch::Tensor w = step_weights(x, x_next, b);
+  const torch::Tensor noise = standard_normal({b, static_cast<std::int64_t>(action_size_)}, rng_);
+  const torch::Tensor terminated = batch.terminated.contiguous();
+
+  fused_heads_.bind(*actor_, *q_, *value_, *value_target_);
+  const FusedSacBatch fused{static_cast<int>(b),
+                            x.data_ptr<float>(),
+                            x_next.data_ptr<float>(),
+                            batch.action.data_ptr<float>(),
+                            batch.reward.data_ptr<float>(),
+                            terminated.data_ptr<float>(),
+                            noise.data_ptr<float>(),
+                            w.data_ptr<float>(),
+                            condition_size_ > 0};
+  actor_parameters_.zero_grad();
+  const FusedSacHeads::ActorResult actor = fused_heads_.actor_gradients(fused, alpha);
+  actor_optimizer_->step();
+
+  critic_parameters_.zero_grad();
+  torch::Tensor x_grad;
+  if (transformer_) x_grad = torch::empty({b, feature_size_ + condition_size_});
+  const double critic = fused_heads_.critic_gradients(
+      fused, alpha, config_.discount, transformer_ ? x_grad.data_ptr<float>() : nullptr);
+  if (transformer_)  // on into the encoder, whose gradients are the critics' too
+    fused_encoder_.backward(x_grad.narrow(1, 0, feature_size_).contiguous().data_ptr<float>());
+  critic_optimizer_->step();
+  return {critic, actor.loss, actor.log_prob_mean, actor.q_min_mean};
 }
 
 void SacAgent::members(CheckpointMembers& m) {

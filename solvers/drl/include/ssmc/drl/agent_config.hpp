@@ -47,6 +47,11 @@ struct AgentConfig {
   // SAC entropy temperature: automatic tuning to a target entropy of -|A| (Haarnoja et al. 2018b).
   double alpha = 0.2;  // initial (or fixed, when alpha_auto is false) temperature
   bool alpha_auto = true;
+  // SAC and TransSAC: the forward and backward passes of the heads (actor, Q's, V) and of
+  // TransSAC's encoder by hand over BLAS (fused_sac_heads.hpp, fused_encoder.hpp) rather than by
+  // LibTorch autograd; the same update to float rounding, faster at these sizes (docs/drl.md).
+  // LibTorch still holds the parameters, runs Adam and the soft updates, and saves checkpoints.
+  bool fused_heads = true;
   double target_entropy_per_action = -1.0;
 
   // Objective weights tau (Eq. 19). Empty means equal weights 1/m.

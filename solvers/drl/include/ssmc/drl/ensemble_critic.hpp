@@ -5,6 +5,7 @@
 // per layer. SAC's twin soft Q networks use it (Eq. 22, clipped double Q). Members are initialised
 // independently with nn::Linear's default distribution, U(-1/sqrt(in), 1/sqrt(in)) for weights
 // and biases.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -21,6 +22,10 @@ class EnsembleCriticImpl : public torch::nn::Module {
   // parameter gradients (the policy loss of Eq. 24).
   torch::Tensor forward(const std::vector<torch::Tensor>& inputs, bool frozen = false);
   std::int64_t members() const { return members_; }
+  // Layer k's stacked weights [K, in, out] and biases [K, 1, out].
+  std::size_t layer_count() const { return weights_.size(); }
+  const torch::Tensor& weight(std::size_t k) const { return weights_[k]; }
+  const torch::Tensor& bias(std::size_t k) const { return biases_[k]; }
 
  private:
   std::int64_t members_;

@@ -22,6 +22,7 @@ class MlpImpl : public torch::nn::Module {
   explicit MlpImpl(const MlpOptions& options);
   torch::Tensor forward(torch::Tensor input);
   const MlpOptions& options() const { return options_; }
+  const std::vector<torch::nn::Linear>& layers() const { return layers_; }
 
  private:
   MlpOptions options_;

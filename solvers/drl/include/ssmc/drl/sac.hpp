@@ -27,6 +27,8 @@
 #include "ssmc/drl/eigen_actor.hpp"
 #include "ssmc/drl/ensemble_critic.hpp"
 #include "ssmc/drl/flat_parameters.hpp"
+#include "ssmc/drl/fused_encoder.hpp"
+#include "ssmc/drl/fused_sac_heads.hpp"
 #include "ssmc/drl/mab.hpp"
 #include "ssmc/drl/mlp.hpp"
 #include "ssmc/drl/observation_normaliser.hpp"
@@ -63,10 +65,26 @@ class SacAgent final : public Agent {
   double alpha() const;
   const MabWeightScheme* mab() const { return mab_ ? &*mab_ : nullptr; }
   std::uint64_t gradient_steps_done() const { return gradient_steps_; }
+  // The gradients left by the last gradient step: the actor's and the critics' (V, encoder, Q),
+  // flat (for the test that compares the fused heads with LibTorch's autograd).
+  torch::Tensor actor_gradient() const { return actor_parameters_.gradient(); }
+  torch::Tensor critic_gradient() const { return critic_parameters_.gradient(); }
 
  private:
   // Every checkpointed member, once: save() walks it with a writer, load() with a reader.
   void members(CheckpointMembers& m);
+  struct HeadLosses {
+    double critic, actor, log_prob_mean, q_min_mean;
+  };
+  // The actor's and the critics' step on one batch: by LibTorch autograd, or with the heads and
+  // the encoder by hand (FusedSacHeads, FusedEncoder; config.fused_heads).
+  HeadLosses autograd_step(const std::vector<std::size_t>& slots, const ReplayBatch& batch,
+                           double alpha);
+  HeadLosses fused_step(const std::vector<std::size_t>& slots, const ReplayBatch& batch,
+                        double alpha);
+  // The weights tau of a step: the agent's own, or when weight-conditioned a fresh draw per row
+  // (the draw after the batch's), appended to both inputs.
+  torch::Tensor step_weights(torch::Tensor& x, torch::Tensor& x_next, std::int64_t rows);
   torch::Tensor features(const torch::Tensor& tokens_or_obs, const torch::Tensor& padding,
                          bool target);
   torch::Tensor act_features(const torch::Tensor& observation);
@@ -94,6 +112,8 @@ class SacAgent final : public Agent {
   FlatParameters actor_parameters_, critic_parameters_, target_parameters_;
   std::unique_ptr<torch::optim::Adam> actor_optimizer_, critic_optimizer_;
   double target_entropy_ = 0.0;
+  FusedSacHeads fused_heads_;
+  FusedEncoder fused_encoder_, fused_target_encoder_;
 
   ReplayBuffer buffer_;
   ObservationNormaliser normaliser_;

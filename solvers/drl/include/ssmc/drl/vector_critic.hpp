@@ -19,6 +19,7 @@ class VectorCriticImpl : public torch::nn::Module {
                    std::int64_t objective_count);
   torch::Tensor forward(const std::vector<torch::Tensor>& inputs);
   std::int64_t objective_count() const { return objective_count_; }
+  MlpImpl& body() { return *body_; }
 
  private:
   std::int64_t objective_count_;
