@@ -12,6 +12,10 @@
 // The same class is TransSAC (transsac.hpp) when built with the transformer encoder: observations
 // then reach the heads through the encoding of the latest K (state, previous action) tokens.
 //
+// The gradient step runs either on LibTorch autograd or, by default (config.fused_heads), with the
+// heads' and the encoder's forward and backward passes written out over BLAS (fused_sac_heads.hpp,
+// fused_encoder.hpp): the same update to float rounding, about twice as fast (docs/drl.md).
+//
 // Weight-conditioned option: tau is appended to the inputs of actor, Q's and V. Training episodes
 // draw tau uniformly on the simplex, and every sampled transition of an update gets its own fresh
 // tau (the vector critics' targets are valid for any tau because rewards are stored as vectors).
