@@ -51,6 +51,7 @@ SOLVER_COLOURS = {
     "hover": "#e6ab02",
     "random": "#bcbd22",
     "transsac": "#d62728",
+    "transsac-fixed-weight": "#ff9896",  # the MAB ablation of the comparison study
     "sac": "#ff7f0e",
     "td3": "#e377c2",
     "ddpg": "#8e0152",
