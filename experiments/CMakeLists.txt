@@ -14,6 +14,7 @@ set(ssmc_experiments_sources
   src/sqlite.cpp
   src/study.cpp
   src/cell.cpp
+  src/cell_filter.cpp
   src/cell_result.cpp
   src/episode_metrics.cpp
   src/cell_kinds.cpp

@@ -32,6 +32,7 @@ struct SweepArguments {
   bool status = false;
   bool mpi = false;
   bool silent = false;
+  std::vector<std::string> only;
 };
 
 // --variant, with --quick as its shorthand for the quick variant.
@@ -47,12 +48,16 @@ void print_status(const SweepArguments& a) {
   ResultStore store = ResultStore::open_existing(a.database);
   if (!a.study_file.empty()) {
     const Study study = load_study(a.study_file, chosen_variant(a));
-    const auto cells = expand_cells(study);
+    const auto all = expand_cells(study);
+    const auto cells = a.only.empty() ? all
+                                      : select_cells(all, parse_cell_filter(a.only, "--only"),
+                                                     study.experiment() + ": --only");
     const auto done = store.done_keys(study.experiment());
     std::size_t finished = 0;
     for (const auto& c : cells) finished += done.count(c.key);
-    std::cout << fmt::format("{}: {} of {} cells done, {} to run\n", study.experiment(), finished,
-                             cells.size(), cells.size() - finished);
+    std::cout << fmt::format("{}: {} of {} cells done, {} to run{}\n", study.experiment(), finished,
+                             cells.size(), cells.size() - finished,
+                             a.only.empty() ? "" : " (of those --only selects)");
     return;
   }
   const auto status = store.status();
@@ -69,6 +74,7 @@ void run_sweep_command(const SweepArguments& a) {
   SweepOptions options;
   options.jobs = a.jobs;
   options.log = a.silent ? nullptr : &std::cerr;
+  options.only = parse_cell_filter(a.only, "--only");
   const StudyVariant variant = chosen_variant(a);
   SweepSummary summary;
   bool root = true;
@@ -256,6 +262,10 @@ void add_cli(CLI::App& app) {
   sweep->add_flag("--mpi", args->mpi,
                   "Distribute over MPI ranks (automatic under mpirun); rank 0 owns the database");
   sweep->add_flag("--silent", args->silent, "No line per finished cell on stderr");
+  sweep->add_option("--only", args->only,
+                    "Run (or show --status of) only the cells with key=v1,v2 (repeatable, all must "
+                    "hold): keys solver, kind, name, seed, a grid key such as "
+                    "jamming.alice_cancels, or a solver option such as mode");
   sweep->callback([args] { run_sweep_command(*args); });
 
   auto report_db = std::make_shared<std::string>();

@@ -73,9 +73,10 @@ struct Finished {
   bool done_elsewhere = false;
 };
 
-SweepSummary sweep_cells(const Study& study, const std::vector<Cell>& cells, ResultStore& store,
-                         const SweepOptions& options) {
-  detail::SweepLedger ledger(study, cells, store, options);
+SweepSummary sweep_cells(const Study& study, ResultStore& store, const SweepOptions& options) {
+  const detail::SweepCells sweep = detail::cells_to_sweep(study, options);
+  const std::vector<Cell>& cells = sweep.cells;
+  detail::SweepLedger ledger(study, sweep, store, options);
   const std::vector<std::size_t>& pending = ledger.pending();
   const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t jobs =
@@ -134,20 +135,12 @@ SweepSummary sweep_cells(const Study& study, const std::vector<Cell>& cells, Res
 
 SweepSummary run_sweep(const Study& study, const std::filesystem::path& database,
                        const SweepOptions& options) {
-  std::vector<std::string> skipped;
-  const std::vector<Cell> cells = expand_cells(study, &skipped);
-  if (options.log)
-    for (const auto& line : skipped) *options.log << line << "\n";
   ResultStore store = ResultStore::open_or_create(database);
-  return sweep_cells(study, cells, store, options);
+  return sweep_cells(study, store, options);
 }
 
 SweepSummary run_sweep(const Study& study, ResultStore& store, const SweepOptions& options) {
-  std::vector<std::string> skipped;
-  const std::vector<Cell> cells = expand_cells(study, &skipped);
-  if (options.log)
-    for (const auto& line : skipped) *options.log << line << "\n";
-  return sweep_cells(study, cells, store, options);
+  return sweep_cells(study, store, options);
 }
 
 bool launched_under_mpi() {

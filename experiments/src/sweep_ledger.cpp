@@ -6,10 +6,27 @@
 
 namespace ssmc::experiments::detail {
 
-SweepLedger::SweepLedger(const Study& study, const std::vector<Cell>& cells, ResultStore& store,
+SweepCells cells_to_sweep(const Study& study, const SweepOptions& options) {
+  std::vector<std::string> skipped;
+  SweepCells sweep{expand_cells(study, &skipped), 0};
+  if (options.log)
+    for (const auto& line : skipped) *options.log << line << "\n";
+  sweep.study_cells = sweep.cells.size();
+  if (!options.only.empty()) {
+    sweep.cells = select_cells(sweep.cells, options.only, study.experiment() + ": --only");
+    if (options.log)
+      *options.log << fmt::format("{}: --only {} selects {} of the study's {} cells\n",
+                                  study.experiment(), options.only.describe(), sweep.cells.size(),
+                                  sweep.study_cells);
+  }
+  return sweep;
+}
+
+SweepLedger::SweepLedger(const Study& study, const SweepCells& sweep, ResultStore& store,
                          const SweepOptions& options)
-    : cells_(cells), store_(store), options_(options), experiment_(study.experiment()) {
-  store.register_experiment(study, cells.size());
+    : cells_(sweep.cells), store_(store), options_(options), experiment_(study.experiment()) {
+  const std::vector<Cell>& cells = sweep.cells;
+  store.register_experiment(study, sweep.study_cells);
   const auto done = store.done_keys(experiment_);
   summary_.cells = cells.size();
   for (std::size_t k = 0; k < cells.size(); ++k) {

@@ -253,9 +253,12 @@ SweepSummary run_remote_worker(const std::vector<Cell>& cells, int rank) {
 // uses too).
 class Coordinator {
  public:
-  Coordinator(const Study& study, const std::vector<Cell>& cells, ResultStore& store,
+  Coordinator(const Study& study, const detail::SweepCells& sweep, ResultStore& store,
               const SweepOptions& options, int ranks)
-      : cells_(cells), store_(store), ledger_(study, cells, store, options), active_(ranks - 1) {
+      : cells_(sweep.cells),
+        store_(store),
+        ledger_(study, sweep, store, options),
+        active_(ranks - 1) {
     ledger_.announce(fmt::format("{} MPI rank(s), rank 0 included", ranks));
   }
 
@@ -362,13 +365,13 @@ SweepSummary run_sweep_mpi(const std::filesystem::path& study_file, StudyVariant
   MpiSession mpi;
   is_root = mpi.rank() == 0;
   const Study study = broadcast_study(study_file, variant, mpi.rank());
-  std::vector<std::string> skipped;
-  const std::vector<Cell> cells = expand_cells(study, &skipped);
-  if (!is_root) return run_remote_worker(cells, mpi.rank());
-  if (options.log)
-    for (const auto& line : skipped) *options.log << line << "\n";
+  // Every rank expands and selects the same cells; only the root logs.
+  SweepOptions quiet = options;
+  if (!is_root) quiet.log = nullptr;
+  const detail::SweepCells sweep = detail::cells_to_sweep(study, quiet);
+  if (!is_root) return run_remote_worker(sweep.cells, mpi.rank());
   ResultStore store = ResultStore::open_or_create(database);
-  return Coordinator(study, cells, store, options, mpi.size()).run();
+  return Coordinator(study, sweep, store, options, mpi.size()).run();
 }
 
 #else

@@ -1,5 +1,5 @@
 ssmc_add_test_executable(ssmc_experiments_tests
-  SOURCES helpers.cpp test_study.cpp test_result_store.cpp test_sweep.cpp test_report.cpp
+  SOURCES helpers.cpp test_study.cpp test_result_store.cpp test_sweep.cpp test_cell_filter.cpp test_report.cpp
   LIBS ssmc::experiments fmt::fmt)
 if(TARGET ssmc::solvers)
   target_sources(ssmc_experiments_tests PRIVATE test_front_rows.cpp)

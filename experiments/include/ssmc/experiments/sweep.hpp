@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iosfwd>
 
+#include "ssmc/experiments/cell_filter.hpp"
 #include "ssmc/experiments/result_store.hpp"
 #include "ssmc/experiments/study.hpp"
 
@@ -18,6 +19,9 @@ struct SweepOptions {
   // committed since the last time took this many seconds of work together: a lost -wal file or
   // a copy of the .db file taken mid-sweep then costs at most about this much computing.
   double checkpoint_after_s = 1.0;
+  // Runs only the cells this selects (`--only`); empty: every cell. The others stay as they are in
+  // the database, so a later sweep without it runs what is left.
+  CellFilter only;
 };
 
 struct SweepSummary {

@@ -17,10 +17,18 @@
 
 namespace ssmc::experiments::detail {
 
+// The cells one sweep runs: the study's (kinds not built into this program left out, each named
+// on the log), then those SweepOptions::only selects (logged when it selects).
+struct SweepCells {
+  std::vector<Cell> cells;
+  std::size_t study_cells = 0;  // the whole study's, which the store registers
+};
+SweepCells cells_to_sweep(const Study& study, const SweepOptions& options);
+
 class SweepLedger {
  public:
   // Registers the experiment in `store` and finds the cells it has not finished.
-  SweepLedger(const Study& study, const std::vector<Cell>& cells, ResultStore& store,
+  SweepLedger(const Study& study, const SweepCells& cells, ResultStore& store,
               const SweepOptions& options);
 
   // Indices into `cells` of the cells to run, in expansion order.
