@@ -216,7 +216,9 @@ void check_ours(const fs::path& path, IntegrityCheck integrity) {
   if (!fs::is_regular_file(path, ec))
     throw ForeignDatabaseError(fmt::format("{}: not a regular file", path.string()));
   std::array<char, 16> header{};
-  {
+  // A file this process already has open through SQLite passed this check when it was opened,
+  // and reading it here would drop SQLite's locks on it (detail::process_has_connection).
+  if (!detail::process_has_connection(path)) {
     std::ifstream in(path, std::ios::binary);
     if (!in)
       throw StorageError(

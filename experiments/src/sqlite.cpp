@@ -1,10 +1,45 @@
 #include "ssmc/experiments/detail/sqlite.hpp"
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <utility>
 
 namespace ssmc::experiments::detail {
+
+namespace {
+
+using FileId = std::pair<std::uint64_t, std::uint64_t>;
+
+std::optional<FileId> file_id(const std::filesystem::path& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return std::nullopt;
+  return FileId{static_cast<std::uint64_t>(st.st_dev), static_cast<std::uint64_t>(st.st_ino)};
+}
+
+// The files this process has Connections open on, with their counts.
+struct OpenFiles {
+  std::mutex mutex;
+  std::map<FileId, int> count;
+};
+OpenFiles& open_files() {
+  static OpenFiles files;
+  return files;
+}
+
+}  // namespace
+
+bool process_has_connection(const std::filesystem::path& path) {
+  const auto id = file_id(path);
+  if (!id) return false;
+  OpenFiles& files = open_files();
+  std::lock_guard lock(files.mutex);
+  const auto it = files.count.find(*id);
+  return it != files.count.end() && it->second > 0;
+}
 
 Connection::Connection(const std::filesystem::path& path, int flags) : path_(path) {
   const int rc = sqlite3_open_v2(path.c_str(), &db_, flags, nullptr);
@@ -17,20 +52,40 @@ Connection::Connection(const std::filesystem::path& path, int flags) : path_(pat
     throw SqliteError(path.string() + ": cannot open: " + message, code, system_errno);
   }
   sqlite3_extended_result_codes(db_, 1);
+  file_ = file_id(path);
+  if (file_) {
+    OpenFiles& files = open_files();
+    std::lock_guard lock(files.mutex);
+    ++files.count[*file_];
+  }
+}
+
+void Connection::release() {
+  if (db_) sqlite3_close_v2(db_);
+  db_ = nullptr;
+  if (file_) {
+    OpenFiles& files = open_files();
+    std::lock_guard lock(files.mutex);
+    if (--files.count[*file_] <= 0) files.count.erase(*file_);
+  }
+  file_.reset();
 }
 
 Connection::~Connection() {
-  if (db_) sqlite3_close_v2(db_);
+  release();
 }
 
 Connection::Connection(Connection&& other) noexcept
-    : db_(std::exchange(other.db_, nullptr)), path_(std::move(other.path_)) {}
+    : db_(std::exchange(other.db_, nullptr)),
+      path_(std::move(other.path_)),
+      file_(std::exchange(other.file_, std::nullopt)) {}
 
 Connection& Connection::operator=(Connection&& other) noexcept {
   if (this != &other) {
-    if (db_) sqlite3_close_v2(db_);
+    release();
     db_ = std::exchange(other.db_, nullptr);
     path_ = std::move(other.path_);
+    file_ = std::exchange(other.file_, std::nullopt);
   }
   return *this;
 }

@@ -1,5 +1,8 @@
 // The SQLite result store: creation, commits, refusal of foreign or corrupt files.
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -282,4 +285,53 @@ TEST_CASE("a checkpoint puts committed runs in the .db file itself; a sweep ends
   const SweepSummary summary = run_sweep(study, store, options);
   CHECK(summary.done == cells.size() - 1);
   CHECK(copy_alone("swept.db") == static_cast<long long>(cells.size()));
+}
+
+namespace {
+
+// Whether some process other than the caller holds SQLite's SHARED lock on the database file (the
+// byte range SHARED_FIRST = PENDING_BYTE + 2, 510 bytes, of SQLite's unix VFS): asked from a
+// forked child, since F_GETLK does not report the caller's own locks.
+bool shared_lock_held_by_parent(const std::filesystem::path& db) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    const int fd = ::open(db.c_str(), O_RDONLY);
+    if (fd < 0) ::_exit(2);
+    struct flock probe {};
+    probe.l_type = F_WRLCK;
+    probe.l_whence = SEEK_SET;
+    probe.l_start = 0x40000000 + 2;
+    probe.l_len = 510;
+    if (::fcntl(fd, F_GETLK, &probe) != 0) ::_exit(2);
+    ::_exit(probe.l_type == F_UNLCK ? 0 : 1);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  REQUIRE(WIFEXITED(status));
+  REQUIRE(WEXITSTATUS(status) != 2);
+  return WEXITSTATUS(status) == 1;
+}
+
+}  // namespace
+
+TEST_CASE("a second store on the same file in one process keeps SQLite's locks", "[store]") {
+  // A sweep opens the database, then one read connection per worker. Reading the file's header
+  // for that second open used to close a descriptor of the file, which drops every POSIX lock of
+  // the process: another sweep closing its last connection then checkpointed and deleted the -wal
+  // and -shm files under the running one, whose next commit failed as "malformed".
+  TempDir dir("locks");
+  const auto db = dir / "r.db";
+  ResultStore store = ResultStore::open_or_create(db);
+  REQUIRE(shared_lock_held_by_parent(db));  // SQLite in WAL mode holds it while open
+  {
+    ResultStore reader = ResultStore::open_existing(db, IntegrityCheck::skip);
+    CHECK(shared_lock_held_by_parent(db));
+  }
+  CHECK(shared_lock_held_by_parent(db));
+  // Another process that opens and closes the database leaves the -wal file of the one that
+  // still has it open.
+  REQUIRE(std::filesystem::exists(db.string() + "-wal"));
+  CHECK(run({SSMC_PROGRAM, "sweep", "--status", "--db", db.string()}, dir / "status.log") == 0);
+  CHECK(std::filesystem::exists(db.string() + "-wal"));
+  CHECK(shared_lock_held_by_parent(db));
 }

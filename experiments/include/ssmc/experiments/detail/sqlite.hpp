@@ -46,9 +46,23 @@ class Connection {
   [[noreturn]] void fail(std::string_view what) const;
 
  private:
+  void release();
+
   sqlite3* db_ = nullptr;
   std::filesystem::path path_;
+  // The file's (device, inode) while this connection is counted as open (see
+  // process_has_connection).
+  std::optional<std::pair<std::uint64_t, std::uint64_t>> file_;
 };
+
+// Whether a Connection of this process is open on the file `path` names. POSIX advisory locks
+// belong to the process and a close() of *any* descriptor of the file drops them all, so code
+// that reads the file itself (the header check of result_store.cpp) must not open it while
+// SQLite holds its locks there: a sweep that lost its SHARED lock lets another process, closing
+// its last connection, checkpoint and delete the -wal and -shm files under it, and its next commit
+// fails as "database disk image is malformed" (SQLite, "How To Corrupt An SQLite Database File",
+// 2.2; it happened to the comparison's paper run).
+bool process_has_connection(const std::filesystem::path& path);
 
 class Statement {
  public:
