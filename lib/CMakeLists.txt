@@ -6,7 +6,8 @@ target_include_directories(ssmc_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SO
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ssmc_core
   PUBLIC Eigen3::Eigen Boost::headers
-  PRIVATE tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json ssmc_warnings)
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE tomlplusplus::tomlplusplus fmt::fmt ssmc_warnings)
 set_target_properties(ssmc_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The CMake package (cmake/SsmcPackage.cmake): ssmc::core and its headers.

@@ -89,30 +89,17 @@ std::vector<CellKind> make_registry() {
                      return std::vector<std::string>{"optimal", "non_uav"};
                    },
                    run_reference_cell});
-  // SolverOptions fields (solvers/include/ssmc/solvers/options.hpp); the names of the kind are
-  // those of the solver registry.
-  const std::vector<OptionSpec> offline_options{
-      {"points", T::count, "weights (weighted sum) or epsilon values of a gradient sweep"},
-      {"budget_evaluations", T::count, "problem evaluations of a swarm or evolutionary run"},
-      {"population", T::count, "swarm or population size"},
-      {"archive_size", T::count, "external archive size"},
-      {"penalty_weight", T::real, "NSGA-II/NSPSO weight of a constraint violation"},
-      {"max_evaluations_per_point", T::count, "Ipopt max_iter, NLopt maxeval per point"},
-      {"relative_tolerance", T::real, "relative tolerance of a local solve"},
-      {"feasibility_tolerance", T::real, "largest constraint violation counted as feasible"},
-      {"warm_start", T::boolean, "start from the setup's warm start (ssmc solve's)"},
-      {"mode", T::text, "clairvoyant or planned"},
-      {"hessian", T::text, "Ipopt: exact (the problem's Lagrangian Hessian) or limited-memory"}};
   const std::string offline_description =
       "offline solver of the SSMCMOP of (scenario, seed), clairvoyant or planned, its "
       "trajectories played on the realised episode";
 #if SSMC_EXPERIMENTS_WITH_SOLVERS
-  kinds.push_back({"offline", offline_description, offline_options, "",
+  // The options are those the offline cell declares (OfflineCellOptions::describe); the names
+  // of the kind are those of the solver registry.
+  kinds.push_back({"offline", offline_description, detail::offline_option_specs(), "",
                    detail::offline_solver_names, detail::run_offline_cell,
-                   detail::check_offline_cell});
+                   detail::check_offline_cell, "", detail::offline_option_tables});
 #else
-  kinds.push_back(
-      {"offline", offline_description, offline_options, "built without ssmc::solvers", {}, {}});
+  kinds.push_back({"offline", offline_description, {}, "built without ssmc::solvers", {}, {}});
 #endif
   // AgentConfig fields that sweeps vary (solvers/drl/include/ssmc/drl/agent_config.hpp); any
   // other field through the `agent` table of key = value overrides.
@@ -137,7 +124,8 @@ std::vector<CellKind> make_registry() {
       "then played on the cell's seed";
 #if SSMC_EXPERIMENTS_WITH_DRL
   kinds.push_back({"drl", drl_description, drl_options, "", detail::drl_algorithm_names,
-                   detail::run_drl_cell, detail::check_drl_cell});
+                   detail::run_drl_cell, detail::check_drl_cell, "",
+                   detail::drl_agent_option_tables});
 #elif defined(SSMC_EXPERIMENTS_DRL_PROGRAM)
   kinds.push_back({"drl",
                    drl_description,
@@ -193,6 +181,47 @@ std::vector<std::string> CellKind::option_names() const {
   std::vector<std::string> names;
   for (const auto& o : options) names.push_back(o.name);
   return names;
+}
+
+namespace {
+
+const char* type_name(OptionType type) {
+  switch (type) {
+    case OptionType::count:
+      return "count";
+    case OptionType::real:
+      return "real";
+    case OptionType::boolean:
+      return "flag";
+    case OptionType::text:
+      return "text";
+    case OptionType::table:
+      return "table";
+  }
+  return "";
+}
+
+std::string kind_reference(const CellKind& kind) {
+  if (!kind.program.empty()) throw KindInOtherProgram(kind.name, kind.program);
+  std::string out = fmt::format("## `{}`\n\n{}.\n\n", kind.name, kind.description);
+  if (!kind.unavailable.empty()) return out + fmt::format("Not built: {}.\n", kind.unavailable);
+  if (kind.names) out += fmt::format("Names: {}.\n\n", fmt::join(kind.names(), ", "));
+  if (kind.options.empty()) return out + "No options.\n";
+  out += "| option | type | meaning |\n|---|---|---|\n";
+  for (const auto& o : kind.options)
+    out += fmt::format("| `{}` | {} | {} |\n", o.name, type_name(o.type), o.doc);
+  if (kind.option_tables) out += "\n" + kind.option_tables();
+  return out;
+}
+
+}  // namespace
+
+std::string options_reference(std::string_view name) {
+  std::string out;
+  for (const auto& kind : cell_kinds())
+    if (name.empty() || kind.name == name) out += (out.empty() ? "" : "\n") + kind_reference(kind);
+  if (out.empty()) find_cell_kind(name);  // throws, listing the kinds
+  return out;
 }
 
 const std::vector<CellKind>& cell_kinds() {

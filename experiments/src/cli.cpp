@@ -98,17 +98,45 @@ struct SolveArguments {
   std::uint64_t seed = 1;
   std::size_t points = 11, budget = 20000, population = 100;
   int max_iterations = 3000;
+  std::vector<std::string> settings;  // --set key=value
 };
+
+// One `--set key=value` of `ssmc solve` into the cell's options: the key dotted into an option
+// table (nsga2.crossover_probability), the value read as JSON where it parses and as text
+// otherwise. The cell kind checks it as it checks a study's (docs/options.md).
+void set_option(nlohmann::json& options, const std::string& assignment) {
+  const std::size_t equals = assignment.find('=');
+  if (equals == std::string::npos || equals == 0)
+    throw std::invalid_argument(fmt::format(
+        "--set \"{}\": expected key=value (e.g. nsga2.crossover_probability=0.9)", assignment));
+  const std::string key = assignment.substr(0, equals);
+  const std::string text = assignment.substr(equals + 1);
+  nlohmann::json value = nlohmann::json::parse(text, nullptr, false);
+  if (value.is_discarded()) value = text;
+  nlohmann::json* at = &options;
+  for (std::size_t start = 0;;) {
+    const std::size_t dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
+    if (dot == std::string::npos) {
+      (*at)[part] = std::move(value);
+      return;
+    }
+    at = &(*at)[part];
+    if (!at->is_object()) *at = nlohmann::json::object();
+    start = dot + 1;
+  }
+}
 
 // `ssmc solve` is one cell of the offline kind of the method registry: its options are checked
 // as a study's are, and its front rows are those a sweep stores for the same (solver, seed).
 void run_solve_command(const SolveArguments& a) {
-  const nlohmann::json options = {{"mode", a.mode},
-                                  {"points", a.points},
-                                  {"budget_evaluations", a.budget},
-                                  {"population", a.population},
-                                  {"max_evaluations_per_point", a.max_iterations},
-                                  {"hessian", a.hessian}};
+  nlohmann::json options = {{"mode", a.mode},
+                            {"points", a.points},
+                            {"budget_evaluations", a.budget},
+                            {"population", a.population},
+                            {"max_evaluations_per_point", a.max_iterations},
+                            {"hessian", a.hessian}};
+  for (const auto& assignment : a.settings) set_option(options, assignment);
   const Cell cell = make_cell("solve", load_scenario_or_default(a.scenario), "offline", a.solver,
                               options, a.seed);
   const CellResult result = run_cell(cell);
@@ -214,6 +242,9 @@ void add_cli(CLI::App& app) {
                     "Ipopt: exact (the SSMCMOP's Lagrangian Hessian) or limited-memory (L-BFGS)")
         ->check(CLI::IsMember({"exact", "limited-memory"}))
         ->capture_default_str();
+    cmd->add_option("--set", solve->settings,
+                    "any other option of the offline kind, key=value (repeatable), e.g. "
+                    "archive_size=50 or nsga2.crossover_probability=0.9 (ssmc options offline)");
     cmd->add_option("--out", solve->out, "output folder for front.csv")->required();
     cmd->callback([solve] { run_solve_command(*solve); });
   }
@@ -267,6 +298,14 @@ void add_cli(CLI::App& app) {
                     "hold): keys solver, kind, name, seed, a grid key such as "
                     "jamming.alice_cancels, or a solver option such as mode");
   sweep->callback([args] { run_sweep_command(*args); });
+
+  auto kind = std::make_shared<std::string>();
+  CLI::App* options = app.add_subcommand(
+      "options",
+      "Every option of every cell kind (solvers, learners, policies) with its type, "
+      "default, range and meaning, as Markdown (docs/options.md)");
+  options->add_option("kind", *kind, "Only this cell kind: policy, reference, offline, drl");
+  options->callback([=] { std::cout << options_reference(*kind); });
 
   auto report_db = std::make_shared<std::string>();
   auto report_out = std::make_shared<std::string>("report");

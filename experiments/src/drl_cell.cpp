@@ -22,6 +22,7 @@
 #include "ssmc/drl/training_environment.hpp"
 #include "ssmc/experiments/detail/cell_options.hpp"
 #include "ssmc/experiments/detail/episode_metrics.hpp"
+#include "ssmc/option_reader.hpp"
 #include "ssmc/reference_rates.hpp"
 
 namespace ssmc::experiments::detail {
@@ -57,10 +58,6 @@ class ScratchFolder {
   std::filesystem::path path_;
 };
 
-std::string json_scalar_text(const nlohmann::json& value) {
-  return value.is_string() ? value.get<std::string>() : value.dump();
-}
-
 drl::AgentConfig agent_config(const Cell& cell) {
   drl::AgentConfig config;
   config.algorithm = cell.name;
@@ -88,20 +85,10 @@ drl::AgentConfig agent_config(const Cell& cell) {
     config.weights = drl::two_objective_weights(tau_1);
   }
   if (const auto it = cell.options.find("agent"); it != cell.options.end()) {
-    if (!it->is_object())
-      throw std::invalid_argument(
-          fmt::format("{}: solver '{}': option agent = {} must be a table of key = value",
-                      cell.experiment, cell.solver, it->dump()));
-    for (auto field = it->begin(); field != it->end(); ++field) {
-      const std::string value = json_scalar_text(field.value());
-      try {
-        drl::set_parameter(config, field.key(), value);
-      } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument(fmt::format("{}: solver '{}': option agent.{} = {}: {}",
-                                                cell.experiment, cell.solver, field.key(), value,
-                                                e.what()));
-      }
-    }
+    FieldList fields;
+    config.describe(fields);
+    read_fields(*it, fields, "agent",
+                fmt::format("{}: solver '{}': option", cell.experiment, cell.solver));
   }
   return config;
 }
@@ -116,6 +103,17 @@ std::unique_ptr<drl::Agent> make_agent_reproducibly(const drl::AgentConfig& conf
 }
 
 }  // namespace
+
+std::string drl_agent_option_tables() {
+  drl::AgentConfig config;
+  drl::apply_environment_defaults(config, "ssmc");
+  drl::apply_scenario_defaults(config, default_scenario());
+  FieldList fields;
+  config.describe(fields);
+  return "The `agent` table: every field of the agent, with the defaults of a drl cell on the "
+         "default scenario (the cell sets `algorithm` and `seed`):\n\n" +
+         fields_markdown(fields, "agent");
+}
 
 std::vector<std::string> drl_algorithm_names() {
   return drl::algorithm_names();

@@ -6,9 +6,11 @@
 #include <limits>
 #include <mutex>
 #include <stdexcept>
+#include <type_traits>
+#include <variant>
 
-#include "ssmc/experiments/detail/cell_options.hpp"
 #include "ssmc/experiments/detail/episode_metrics.hpp"
+#include "ssmc/option_reader.hpp"
 #include "ssmc/problem/ssmcmop.hpp"
 #include "ssmc/solvers/offline_mode.hpp"
 #include "ssmc/solvers/registry.hpp"
@@ -59,46 +61,68 @@ std::vector<std::string> offline_solver_names() {
   return solvers::solver_names();
 }
 
-// A text option read into its enum by `parse`, whose error is prefixed with the cell.
-template <class Parse>
-auto choice_option(const Cell& cell, const char* key, std::string text, Parse parse) {
-  read_option(cell, key, text);
-  try {
-    return parse(text);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(
-        fmt::format("{}: solver '{}': option {}", cell.experiment, cell.solver, e.what()));
+void OfflineCellOptions::describe(FieldList& f) {
+  solver.describe(f);
+  f.text("mode", mode,
+         "clairvoyant (the realised sea known in advance) or planned (the nominal sea, played on "
+         "the realised one)",
+         {"clairvoyant", "planned"});
+  f.text("hessian", hessian,
+         "Ipopt: exact (the problem's Lagrangian Hessian) or limited-memory (L-BFGS)",
+         {"exact", "limited-memory"});
+  f.flag("warm_start", warm_start, "start from the setup's warm start (ssmc solve's)");
+}
+
+OfflineCellOptions offline_cell_options(const Cell& cell) {
+  OfflineCellOptions options;
+  FieldList fields;
+  options.describe(fields);
+  read_fields(cell.options, fields, "",
+              fmt::format("{}: solver '{}': option", cell.experiment, cell.solver));
+  return options;
+}
+
+std::vector<OptionSpec> offline_option_specs() {
+  OfflineCellOptions options;
+  FieldList fields;
+  options.describe(fields);
+  std::vector<OptionSpec> specs;
+  for (const FieldSpec& f : fields.fields()) {
+    const OptionType type = std::visit(
+        [](auto* target) {
+          using T = std::remove_pointer_t<decltype(target)>;
+          if constexpr (std::is_same_v<T, bool>) return OptionType::boolean;
+          if constexpr (std::is_same_v<T, std::string>) return OptionType::text;
+          if constexpr (std::is_same_v<T, std::size_t> || std::is_same_v<T, int>)
+            return OptionType::count;
+          return OptionType::real;
+        },
+        f.target);
+    specs.push_back({f.key, type, f.doc});
   }
+  for (const FieldSection& s : fields.sections())
+    specs.push_back({s.key, OptionType::table, s.doc});
+  return specs;
 }
 
-solvers::OfflineMode offline_mode(const Cell& cell) {
-  return choice_option(cell, "mode", "clairvoyant", solvers::parse_offline_mode);
-}
-
-solvers::HessianChoice hessian_choice(const Cell& cell) {
-  return choice_option(cell, "hessian", "exact", solvers::parse_hessian_choice);
+std::string offline_option_tables() {
+  OfflineCellOptions options;
+  FieldList fields;
+  options.describe(fields);
+  return "Defaults and ranges:\n\n" + fields_markdown(fields, "");
 }
 
 void check_offline_cell(const Cell& cell) {
-  offline_mode(cell);
-  hessian_choice(cell);
+  offline_cell_options(cell);
 }
 
 CellResult run_offline_cell(const Cell& cell) {
-  const solvers::OfflineMode mode = offline_mode(cell);
-  solvers::SolverOptions options;
-  read_option(cell, "points", options.points);
-  read_option(cell, "budget_evaluations", options.budget_evaluations);
-  read_option(cell, "population", options.population);
-  read_option(cell, "archive_size", options.archive_size);
-  read_option(cell, "penalty_weight", options.penalty_weight);
-  read_option(cell, "max_evaluations_per_point", options.max_evaluations_per_point);
-  read_option(cell, "relative_tolerance", options.relative_tolerance);
-  read_option(cell, "feasibility_tolerance", options.feasibility_tolerance);
-  options.hessian = hessian_choice(cell);
+  const OfflineCellOptions read = offline_cell_options(cell);
+  const solvers::OfflineMode mode = solvers::parse_offline_mode(read.mode);
+  solvers::SolverOptions options = read.solver;
+  options.hessian = solvers::parse_hessian_choice(read.hessian);
   options.seed = cell.seed;
-  bool warm_start = true;
-  read_option(cell, "warm_start", warm_start);
+  const bool warm_start = read.warm_start;
   solvers::SsmcmopSetup setup =
       solvers::make_ssmcmop_setup(cell.scenario, cell.seed, options, mode);
   if (!warm_start) setup.options.warm_start.clear();

@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "ssmc/detail/toml_fields.hpp"
 #include "ssmc/orbit.hpp"
 #include "ssmc/toml_limits.hpp"
 #include "ssmc/vessel/sea_state.hpp"
@@ -327,181 +328,22 @@ std::string section_doc(const std::string& name) {
   return {};
 }
 
-std::string type_name(const toml::node& n) {
-  switch (n.type()) {
-    case toml::node_type::table:
-      return "a table";
-    case toml::node_type::array:
-      return "an array";
-    case toml::node_type::string:
-      return "a string";
-    case toml::node_type::integer:
-      return "an integer";
-    case toml::node_type::floating_point:
-      return "a number";
-    case toml::node_type::boolean:
-      return "a boolean";
-    default:
-      return "a date or time";
-  }
-}
-
-std::string line_of(const toml::node& n) {
-  const auto& src = n.source();
-  return src.begin.line ? fmt::format(" (line {})", src.begin.line) : std::string{};
-}
-
-// The scenario text being read: its name for messages and the text itself, so that a message can
-// quote a value as written ("1e30", not the -9223372036854775808 it would have become).
-struct Document {
-  std::string name;
-  std::string_view text;
-
-  // The source text of a value node (one line), or "" when its position is unknown.
-  std::string written(const toml::node& n) const {
-    const toml::source_region& r = n.source();
-    if (!r.begin.line || r.end.line != r.begin.line || r.end.column <= r.begin.column) return {};
-    std::size_t offset = 0;
-    for (toml::source_index line = 1; line < r.begin.line; ++line) {
-      offset = text.find('\n', offset);
-      if (offset == std::string_view::npos) return {};
-      ++offset;
-    }
-    const std::size_t first = offset + r.begin.column - 1;
-    const std::size_t count = r.end.column - r.begin.column;
-    if (first + count > text.size()) return {};
-    return std::string(text.substr(first, count));
-  }
-  // "key = value (line L)" with the value as written, for messages about one value.
-  std::string quote(const std::string& key, const toml::node& n, double parsed) const {
-    std::string value = written(n);
-    if (value.empty()) value = fmt::format("{}", parsed);
-    return fmt::format("{} = {}{}", key, value, line_of(n));
-  }
-};
-
-// 2^53: every integer up to this magnitude has an exact double, the next one (2^53 + 1) has not.
-constexpr std::int64_t kExactIntegerLimit = std::int64_t{1} << 53;
-// 2^63: the 64-bit integers are [-2^63, 2^63).
-constexpr double kInt64Limit = 9223372036854775808.0;
-
-// A real-valued key. TOML floats are taken as parsed once finite (inf and nan are refused); a
-// TOML integer must have an exact double: an integer beyond 2^53 would silently become another
-// number.
-double read_real(const toml::node& n, const std::string& key, const Document& doc) {
-  if (const auto* f = n.as_floating_point()) {
-    const double v = f->get();
-    if (!std::isfinite(v))
-      throw ScenarioError(
-          fmt::format("{}: {}: must be a finite number", doc.name, doc.quote(key, n, v)));
-    return v;
-  }
-  const std::int64_t i = n.as_integer()->get();
-  const double v = static_cast<double>(i);
-  if (i > kExactIntegerLimit || i < -kExactIntegerLimit)
-    throw ScenarioError(fmt::format(
-        "{}: {}: an integer beyond 2^53 = 9007199254740992 in magnitude has no exact double; "
-        "write it as a float (with a decimal point or an exponent) to take the nearest double",
-        doc.name, doc.quote(key, n, v)));
-  return v;
-}
-
-// An integer key: a TOML integer, or a float that is a whole number inside the field's range and
-// inside the 64-bit integers (so that the conversion is exact and defined).
-std::int64_t read_integer(const toml::node& n, const FieldSpec& spec, const std::string& key,
-                          const Document& doc) {
-  if (const auto* i = n.as_integer()) return i->get();
-  const double v = n.as_floating_point()->get();
-  if (!std::isfinite(v) || std::floor(v) != v)
-    throw ScenarioError(fmt::format("{}: {}: expected an integer (a whole number), got {}",
-                                    doc.name, doc.quote(key, n, v),
-                                    std::isfinite(v) ? "a fraction" : "a non-finite number"));
-  const bool bounded = std::isfinite(spec.min) && std::isfinite(spec.max);
-  if (bounded && !(v >= spec.min && v <= spec.max))
-    throw ScenarioError(fmt::format("{}: {}: must be a whole number in [{}, {}]", doc.name,
-                                    doc.quote(key, n, v), spec.min, spec.max));
-  if (!(v >= -kInt64Limit && v < kInt64Limit))
-    throw ScenarioError(
-        fmt::format("{}: {}: must be a whole number that fits in 64 bits, [-2^63, 2^63)", doc.name,
-                    doc.quote(key, n, v)));
-  return static_cast<std::int64_t>(v);
-}
-
-// Applies one TOML table onto a field list: unknown keys and wrong types are refused.
-void apply_table(const toml::table& table, const FieldList& fields, const std::string& where,
-                 const Document& doc) {
-  const std::string& source = doc.name;
-  for (auto&& entry : table) {
-    // Not a structured binding: the lambdas below capture `node`, which clang before 16 refuses
-    // for a binding (P1091R3), and the fuzz build (docs/reliability.md) is clang 14.
-    const std::string key(entry.first.str());
-    const toml::node& node = entry.second;
-    const std::string full = where.empty() ? key : where + "." + key;
-    const FieldSpec* spec = nullptr;
-    for (const auto& f : fields.fields())
-      if (f.key == key) spec = &f;
-    if (!spec) {
-      std::vector<std::string> known;
-      for (const auto& f : fields.fields()) known.push_back(f.key);
-      throw ScenarioError(fmt::format("{}: {}{}: unknown key; known keys of [{}] are {}", source,
-                                      shown_in_message(full), line_of(node), where,
-                                      fmt::join(known, ", ")));
-    }
-    auto type_error = [&](const char* expected) {
-      return ScenarioError(fmt::format("{}: {}{}: expected {}, got {}", source, full, line_of(node),
-                                       expected, type_name(node)));
-    };
-    std::visit(
-        [&](auto* target) {
-          using T = std::remove_pointer_t<decltype(target)>;
-          if constexpr (std::is_same_v<T, double>) {
-            if (!node.is_number()) throw type_error("a number");
-            *target = read_real(node, full, doc);
-          } else if constexpr (std::is_same_v<T, std::int64_t>) {
-            if (!node.is_number()) throw type_error("an integer");
-            *target = read_integer(node, *spec, full, doc);
-          } else if constexpr (std::is_same_v<T, bool>) {
-            if (!node.is_boolean()) throw type_error("true or false");
-            *target = node.value<bool>().value();
-          } else if constexpr (std::is_same_v<T, std::string>) {
-            if (!node.is_string()) throw type_error("a string");
-            *target = node.value<std::string>().value();
-          } else {
-            if (!node.is_array()) throw type_error("an array of numbers");
-            std::vector<double> values;
-            const toml::array& array = *node.as_array();
-            for (std::size_t k = 0; k < array.size(); ++k) {
-              if (!array[k].is_number()) throw type_error("an array of numbers");
-              values.push_back(read_real(array[k], fmt::format("{}[{}]", full, k), doc));
-            }
-            *target = std::move(values);
-          }
-        },
-        spec->target);
-  }
-  try {
-    check_field_ranges(fields, where);
-  } catch (const ScenarioError& e) {
-    throw ScenarioError(fmt::format("{}: {}", source, e.what()));
-  }
-}
-
 template <class T>
 void apply_array(const toml::node& node, std::vector<T>& entries, const std::vector<T>& defaults,
-                 const std::string& name, const Document& doc) {
+                 const std::string& name, const detail::TomlDocument& doc) {
   const toml::array* array = node.as_array();
   if (array && array->empty())
     throw ScenarioError(fmt::format("{}: {} = []{}: at least one [[{}]] is required", doc.name,
-                                    name, line_of(node), name));
+                                    name, detail::toml_line_of(node), name));
   if (!array || !array->is_array_of_tables())
     throw ScenarioError(fmt::format("{}: {}{}: expected an array of tables ([[{}]])", doc.name,
-                                    name, line_of(node), name));
+                                    name, detail::toml_line_of(node), name));
   entries.clear();
   for (std::size_t k = 0; k < array->size(); ++k) {
     T entry = k < defaults.size() ? defaults[k] : T{};
     FieldList f;
     entry.describe(f);
-    apply_table(*array->get(k)->as_table(), f, fmt::format("{}[{}]", name, k), doc);
+    detail::apply_toml_fields(*array->get(k)->as_table(), f, fmt::format("{}[{}]", name, k), doc);
     entries.push_back(entry);
   }
 }
@@ -513,7 +355,8 @@ std::string format_real(double v) {
   std::string text = fmt::format("{}", v);
   const bool integer_syntax = text.find_first_not_of("-0123456789") == std::string::npos;
   const bool negative_zero = v == 0.0 && std::signbit(v);
-  if (integer_syntax && (negative_zero || std::abs(v) > static_cast<double>(kExactIntegerLimit)))
+  if (integer_syntax &&
+      (negative_zero || std::abs(v) > static_cast<double>(detail::kExactIntegerLimit)))
     text += ".0";
   return text;
 }
@@ -556,10 +399,10 @@ void format_value(std::string& out, const FieldSpec& f) {
         using T = std::remove_pointer_t<decltype(target)>;
         if constexpr (std::is_same_v<T, double>) {
           out += format_real(*target);
-        } else if constexpr (std::is_same_v<T, std::int64_t>) {
-          out += fmt::format("{}", *target);
         } else if constexpr (std::is_same_v<T, bool>) {
           out += *target ? "true" : "false";
+        } else if constexpr (std::is_integral_v<T>) {
+          out += fmt::format("{}", *target);
         } else if constexpr (std::is_same_v<T, std::string>) {
           out += toml_string(*target);
         } else {
@@ -1098,14 +941,15 @@ void apply_toml(Scenario& s, const std::string& text, const std::string& source)
     throw ScenarioError(fmt::format("{}: line {}: not valid TOML: {}", source,
                                     e.source().begin.line, e.description()));
   }
-  const Document doc{source, text};
+  const detail::TomlDocument doc{source, text};
   const Scenario before = s;
   auto sections = single_sections(s);
   for (auto&& [key_view, node] : root) {
     const std::string key(key_view.str());
     if (key == "name") {
       if (!node.is_string())
-        throw ScenarioError(fmt::format("{}: name{}: expected a string", source, line_of(node)));
+        throw ScenarioError(
+            fmt::format("{}: name{}: expected a string", source, detail::toml_line_of(node)));
       s.name = *node.value<std::string>();
       continue;
     }
@@ -1131,13 +975,13 @@ void apply_toml(Scenario& s, const std::string& text, const std::string& source)
       std::vector<std::string> known{"name", "satellite", "uav", "alice", "eve"};
       for (const auto& sec : sections) known.push_back(sec.name);
       throw ScenarioError(fmt::format("{}: {}{}: unknown section; known sections are {}", source,
-                                      shown_in_message(key), line_of(node),
+                                      shown_in_message(key), detail::toml_line_of(node),
                                       fmt::join(known, ", ")));
     }
     if (!node.is_table())
-      throw ScenarioError(
-          fmt::format("{}: {}{}: expected a table ([{}])", source, key, line_of(node), key));
-    apply_table(*node.as_table(), it->fields, key, doc);
+      throw ScenarioError(fmt::format("{}: {}{}: expected a table ([{}])", source, key,
+                                      detail::toml_line_of(node), key));
+    detail::apply_toml_fields(*node.as_table(), it->fields, key, doc);
   }
   try {
     validate(s);

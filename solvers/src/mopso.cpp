@@ -19,15 +19,10 @@ namespace {
 
 using detail::Member;
 
-// Sec. III-B: inertia W = 0.4, 30 divisions of the adaptive grid, x = 10 in the hypercube
-// fitness x / (members in the hypercube), mutation rate 0.5 (Sec. IV-E).
-constexpr double kInertia = 0.4;
-constexpr int kDivisions = 30;
-constexpr double kCubeFitness = 10.0;
-constexpr double kMutationRate = 0.5;
-
-// The adaptive grid of Sec. III-B over the archive's objective values: each member's hypercube.
-std::vector<long> hypercubes(const std::vector<Member>& archive) {
+// The adaptive grid of Sec. III-B over the archive's objective values, `divisions` per objective:
+// each member's hypercube.
+std::vector<long> hypercubes(const std::vector<Member>& archive, std::size_t divisions) {
+  const long cells = static_cast<long>(divisions);
   const std::size_t m = archive.front().f.size();
   std::vector<double> low(m, std::numeric_limits<double>::infinity());
   std::vector<double> high(m, -std::numeric_limits<double>::infinity());
@@ -41,10 +36,11 @@ std::vector<long> hypercubes(const std::vector<Member>& archive) {
     long index = 0;
     for (std::size_t k = 0; k < m; ++k) {
       const double width = high[k] - low[k];
-      long cell =
-          width > 0.0 ? static_cast<long>((archive[i].f[k] - low[k]) / width * kDivisions) : 0;
-      cell = std::clamp(cell, 0L, static_cast<long>(kDivisions - 1));
-      index = index * kDivisions + cell;
+      long cell = width > 0.0 ? static_cast<long>((archive[i].f[k] - low[k]) / width *
+                                                  static_cast<double>(divisions))
+                              : 0;
+      cell = std::clamp(cell, 0L, cells - 1);
+      index = index * cells + cell;
     }
     cube[i] = index;
   }
@@ -59,12 +55,13 @@ std::map<long, std::vector<std::size_t>> members_by_cube(const std::vector<long>
 
 // Sec. III-B (3): roulette over the occupied hypercubes with fitness x / count, then a uniformly
 // chosen member of the chosen hypercube.
-std::size_t select_leader(const std::map<long, std::vector<std::size_t>>& members, Rng& rng) {
+std::size_t select_leader(const std::map<long, std::vector<std::size_t>>& members,
+                          double cube_fitness, Rng& rng) {
   double total = 0.0;
-  for (const auto& [cube, list] : members) total += kCubeFitness / static_cast<double>(list.size());
+  for (const auto& [cube, list] : members) total += cube_fitness / static_cast<double>(list.size());
   double ticket = rng.uniform() * total;
   for (const auto& [cube, list] : members) {
-    ticket -= kCubeFitness / static_cast<double>(list.size());
+    ticket -= cube_fitness / static_cast<double>(list.size());
     if (ticket <= 0.0) return list[rng.below(list.size())];
   }
   const auto& last = members.rbegin()->second;
@@ -72,9 +69,9 @@ std::size_t select_leader(const std::map<long, std::vector<std::size_t>>& member
 }
 
 // Sec. III-B (6c): a full archive drops a member of its most crowded hypercube.
-void trim_archive(std::vector<Member>& archive, std::size_t size, Rng& rng) {
+void trim_archive(std::vector<Member>& archive, std::size_t size, std::size_t divisions, Rng& rng) {
   while (archive.size() > size) {
-    const auto members = members_by_cube(hypercubes(archive));
+    const auto members = members_by_cube(hypercubes(archive, divisions));
     const std::vector<std::size_t>* crowded = nullptr;
     for (const auto& [cube, list] : members)
       if (crowded == nullptr || list.size() > crowded->size()) crowded = &list;
@@ -87,6 +84,7 @@ void trim_archive(std::vector<Member>& archive, std::size_t size, Rng& rng) {
 
 SolverResult solve_with_mopso(const problem::Problem& problem, const SolverOptions& options) {
   options.validate();
+  const MopsoParameters& p = options.mopso;
   const auto start = std::chrono::steady_clock::now();
   Rng rng(options.seed, "mopso");
   detail::CountingEvaluator evaluator(problem, options.feasibility_tolerance);
@@ -100,22 +98,22 @@ SolverResult solve_with_mopso(const problem::Problem& problem, const SolverOptio
   std::vector<std::vector<double>> velocity(particles.size(), std::vector<double>(n, 0.0));
   std::vector<Member> archive;
   for (const auto& p : particles) detail::offer_to_archive(archive, p, evaluator);
-  trim_archive(archive, options.archive_size, rng);
+  trim_archive(archive, options.archive_size, p.divisions, rng);
 
   const std::size_t iterations = (options.budget_evaluations - particles.size()) / particles.size();
   for (std::size_t t = 0; t < iterations; ++t) {
-    const auto members = members_by_cube(hypercubes(archive));
+    const auto members = members_by_cube(hypercubes(archive, p.divisions));
     // Sec. IV-E: the mutation reaches every particle at first and its probability and range
     // shrink with the iterations, as (1 - t/(T*rate))^(1/rate), to zero after rate*T iterations.
     const double progress =
-        static_cast<double>(t) / (static_cast<double>(iterations) * kMutationRate);
-    const double mutation = progress < 1.0 ? std::pow(1.0 - progress, 1.0 / kMutationRate) : 0.0;
+        static_cast<double>(t) / (static_cast<double>(iterations) * p.mutation_rate);
+    const double mutation = progress < 1.0 ? std::pow(1.0 - progress, 1.0 / p.mutation_rate) : 0.0;
     for (std::size_t i = 0; i < particles.size(); ++i) {
-      const Member& leader = archive[select_leader(members, rng)];
+      const Member& leader = archive[select_leader(members, p.cube_fitness, rng)];
       std::vector<double> x = particles[i].x;
       for (std::size_t j = 0; j < n; ++j) {
         // Sec. III-B (4a): VEL = W*VEL + R1*(PBEST - POP) + R2*(REP[h] - POP).
-        velocity[i][j] = kInertia * velocity[i][j] +
+        velocity[i][j] = p.inertia * velocity[i][j] +
                          rng.uniform() * (personal_best[i].x[j] - x[j]) +
                          rng.uniform() * (leader.x[j] - x[j]);
         x[j] += velocity[i][j];
@@ -143,7 +141,7 @@ SolverResult solve_with_mopso(const problem::Problem& problem, const SolverOptio
         personal_best[i] = particles[i];
     }
     for (const auto& p : particles) detail::offer_to_archive(archive, p, evaluator);
-    trim_archive(archive, options.archive_size, rng);
+    trim_archive(archive, options.archive_size, p.divisions, rng);
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

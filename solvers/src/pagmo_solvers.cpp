@@ -89,13 +89,21 @@ SolverResult run_pagmo(const problem::Problem& problem, const SolverOptions& opt
   const unsigned generations =
       static_cast<unsigned>((options.budget_evaluations - population) / population);
   const auto algorithm_seed = static_cast<unsigned>(derive_seed(options.seed, name, 1));
+  // Each algorithm's own parameters (options.nsga2, options.nspso: their sources in options.hpp).
+  const Nsga2Parameters& ga = options.nsga2;
+  const NspsoParameters& ps = options.nspso;
+  const double mutation = ga.mutation_probability > 0.0
+                              ? ga.mutation_probability
+                              : 1.0 / static_cast<double>(problem.dimension());
   pagmo::algorithm algorithm =
       which == PagmoAlgorithm::nsga2
-          ? pagmo::algorithm{pagmo::nsga2(generations, 0.95, 10.0,
-                                          1.0 / static_cast<double>(problem.dimension()), 50.0,
-                                          algorithm_seed)}
-          : pagmo::algorithm{pagmo::nspso(generations, 0.6, 2.0, 2.0, 1.0, 0.5, 60,
-                                          "crowding distance", false, algorithm_seed)};
+          ? pagmo::algorithm{pagmo::nsga2(generations, ga.crossover_probability,
+                                          ga.crossover_distribution, mutation,
+                                          ga.mutation_distribution, algorithm_seed)}
+          : pagmo::algorithm{pagmo::nspso(generations, ps.inertia, ps.cognitive, ps.social,
+                                          ps.constriction, ps.velocity_fraction,
+                                          static_cast<unsigned>(ps.leader_selection_range),
+                                          ps.diversity, false, algorithm_seed)};
   if (generations > 0) pop = algorithm.evolve(pop);
 
   SolverResult result;

@@ -223,7 +223,14 @@ PY
   check "rows: evaluate --policy and a sweep cell give the same front row" \
     same_columns "$work/greedy-eval/front.csv" "$work/evalrow-report/evalrow/fronts/default/greedy_seed$seed.csv"
 fi
-expect_error "solve: unknown mode" "mode 'oracle' is unknown" -- "$ssmc" solve --solver mopso --mode oracle --out "$work/x"
+expect_error "solve: unknown mode" 'mode = "oracle": must be one of clairvoyant, planned' -- "$ssmc" solve --solver mopso --mode oracle --out "$work/x"
+
+# docs/options.md is generated from the option declarations; it must be what they say now.
+repo=$(cd "$(dirname "$0")/../.." && pwd)
+bash "$repo/scripts/make-options-doc.sh" "$ssmc" "$work/options.md"; check "options doc exit 0" test $? -eq 0
+check "docs/options.md is up to date (run scripts/make-options-doc.sh)" cmp -s "$work/options.md" "$repo/docs/options.md"
+check "options lists the NSGA-II table" grep -q 'nsga2.*crossover_probability\|`crossover_probability`' "$work/options.md"
+expect_error "options: unknown kind" "cell kind 'learner' is unknown" -- "$ssmc" options learner
 
 echo "cli: $pass passed, $failures failed"
 [ "$failures" -eq 0 ]

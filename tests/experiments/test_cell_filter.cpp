@@ -36,7 +36,8 @@ std::string error_of(const std::vector<std::string>& terms) {
 
 }  // namespace
 
-TEST_CASE("--only keeps the cells whose values match, every condition at once", "[sweep][only]") {
+TEST_CASE("a selection (--only) keeps the cells whose values match, every condition at once",
+          "[sweep][only]") {
   REQUIRE(small_cells().size() == 12);
   CHECK(selected({"solver=hover"}).size() == 4);
   CHECK(selected({"solver=hover,random"}).size() == 8);
@@ -57,7 +58,8 @@ TEST_CASE("--only keeps the cells whose values match, every condition at once", 
   for (const auto& cell : selected({"seed=2"})) CHECK(keys.count(cell.key) == 1);
 }
 
-TEST_CASE("--only refuses a key, a value or a term it cannot use, naming it", "[sweep][only]") {
+TEST_CASE("a selection (--only) refuses a key, a value or a term it cannot use, naming it",
+          "[sweep][only]") {
   const std::string key = error_of({"solvr=hover"});
   CHECK_THAT(key, Catch::Contains("no cell has the key 'solvr'"));
   CHECK_THAT(key, Catch::Contains("radio.interference_limit_dbm"));

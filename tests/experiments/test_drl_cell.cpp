@@ -103,9 +103,9 @@ TEST_CASE("drl cell options are checked before any cell runs", "[drl_cell]") {
         "bad.toml", StudyVariant::full));
   };
   CHECK_THROWS_WITH(cells_of("name = \"a2c\"\n"), Catch::Contains("a2c"));
-  CHECK_THROWS_WITH(
-      cells_of("name = \"sac\"\n[solver.options]\nagent = { warmup = 3 }\n"),
-      Catch::Contains("option agent.warmup = 3") && Catch::Contains("unknown agent parameter"));
+  CHECK_THROWS_WITH(cells_of("name = \"sac\"\n[solver.options]\nagent = { warmup = 3 }\n"),
+                    Catch::Contains("solver 'sac': option: agent.warmup: unknown key") &&
+                        Catch::Contains("warmup_steps"));
   CHECK_THROWS_WITH(cells_of("name = \"sac\"\n[solver.options]\nagent = { batch_size = 0 }\n"),
                     Catch::Contains("batch_size") && Catch::Contains("solver 'sac'"));
   CHECK_THROWS_WITH(cells_of("name = \"sac\"\n[solver.options]\nweight = 1.5\n"),

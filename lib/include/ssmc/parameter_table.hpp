@@ -4,8 +4,10 @@
 // listing each field once: its key (units in the name where not SI, e.g. power_dbm), a one-line
 // doc, and the range rule it must obey. The scenario reader, the default-file writer and the
 // validator all work from these lists, so a new parameter is added in exactly one place.
+#include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -25,7 +27,10 @@ class ScenarioError : public std::invalid_argument {
 // integers, quoting the value as written. [min, max] is the accepted range; a doc states the
 // physical (or numerical) reason for a bound.
 struct FieldSpec {
-  using Target = std::variant<double*, std::int64_t*, bool*, std::string*, std::vector<double>*>;
+  // Integers of three widths: the scenario's 64-bit ones, counts (std::size_t, never negative) and
+  // the int of a library's parameter (NLopt's maxeval, Ipopt's max_iter).
+  using Target = std::variant<double*, std::int64_t*, std::size_t*, int*, bool*, std::string*,
+                              std::vector<double>*>;
   std::string key;
   std::string doc;
   Target target;
@@ -33,6 +38,15 @@ struct FieldSpec {
   double max = std::numeric_limits<double>::infinity();
   bool min_exclusive = false;
   std::vector<std::string> choices;  // for text fields; empty means any text
+};
+
+class FieldList;
+
+// A named table of fields inside another (an algorithm's own parameters: [solver.options.nsga2]).
+struct FieldSection {
+  std::string key;
+  std::string doc;
+  std::shared_ptr<FieldList> fields;
 };
 
 class FieldList {
@@ -54,6 +68,18 @@ class FieldList {
     fields_.push_back({std::move(key), std::move(doc), &value, min, max, false, {}});
     return *this;
   }
+  // A count: a whole number >= min (0 unless told).
+  FieldList& count(std::string key, std::size_t& value, std::string doc, double min = 0.0,
+                   double max = inf) {
+    fields_.push_back({std::move(key), std::move(doc), &value, min, max, false, {}});
+    return *this;
+  }
+  FieldList& integer(std::string key, int& value, std::string doc,
+                     double min = std::numeric_limits<int>::min(),
+                     double max = std::numeric_limits<int>::max()) {
+    fields_.push_back({std::move(key), std::move(doc), &value, min, max, false, {}});
+    return *this;
+  }
   FieldList& flag(std::string key, bool& value, std::string doc) {
     fields_.push_back({std::move(key), std::move(doc), &value, -inf, inf, false, {}});
     return *this;
@@ -70,14 +96,42 @@ class FieldList {
     return *this;
   }
 
+  // The fields of `parameters` (its describe()) as the table `key`.
+  template <class T>
+  FieldList& section(std::string key, T& parameters, std::string doc) {
+    auto fields = std::make_shared<FieldList>();
+    parameters.describe(*fields);
+    sections_.push_back({std::move(key), std::move(doc), std::move(fields)});
+    return *this;
+  }
+
   const std::vector<FieldSpec>& fields() const { return fields_; }
+  const std::vector<FieldSection>& sections() const { return sections_; }
+  const FieldSpec* field(const std::string& key) const {
+    for (const auto& f : fields_)
+      if (f.key == key) return &f;
+    return nullptr;
+  }
+  const FieldSection* section(const std::string& key) const {
+    for (const auto& s : sections_)
+      if (s.key == key) return &s;
+    return nullptr;
+  }
+  // Field keys, then section keys, in declaration order.
+  std::vector<std::string> keys() const;
 
  private:
   std::vector<FieldSpec> fields_;
+  std::vector<FieldSection> sections_;
 };
 
-// Throws ScenarioError when a field's current value breaks its range or choice rule. `prefix` is
-// the dotted section path used in the message (e.g. "uav.propulsion").
+// The rule of a field's range, as messages state it: "must lie in [0, 1]", "must be > 0".
+std::string range_rule(const FieldSpec& field);
+// Whether `value` obeys the field's range (finite, inside [min, max]).
+bool in_field_range(const FieldSpec& field, double value);
+
+// Throws ScenarioError when a field's current value breaks its range or choice rule (sections
+// included). `prefix` is the dotted section path used in the message (e.g. "uav.propulsion").
 void check_field_ranges(const FieldList& fields, const std::string& prefix);
 
 // Describe-able struct: check every field of one struct.

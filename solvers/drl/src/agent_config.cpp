@@ -2,12 +2,11 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include "ssmc/drl/scalarisation.hpp"
+#include "ssmc/option_reader.hpp"
 
 namespace ssmc::drl {
 
@@ -97,91 +96,30 @@ std::vector<double> AgentConfig::judging_weights(std::size_t reward_size) const 
   return uses_mab(reward_size) ? mab_reference_weights : resolved_weights(reward_size);
 }
 
-namespace {
-bool parse_bool(const std::string& text) {
-  if (text == "true" || text == "1" || text == "yes") return true;
-  if (text == "false" || text == "0" || text == "no") return false;
-  throw std::invalid_argument("not a boolean: \"" + text + "\"");
-}
-double parse_real(const std::string& text) {
-  std::size_t used = 0;
-  const double value = std::stod(text, &used);
-  if (used != text.size()) throw std::invalid_argument("not a number: \"" + text + "\"");
-  return value;
-}
-}  // namespace
-
 void set_parameter(AgentConfig& config, const std::string& key, const std::string& value) {
   FieldList fields;
   config.describe(fields);
-  for (const FieldSpec& f : fields.fields()) {
-    if (f.key != key) continue;
-    try {
-      if (auto* d = std::get_if<double*>(&f.target)) {
-        **d = parse_real(value);
-      } else if (auto* i = std::get_if<std::int64_t*>(&f.target)) {
-        const double v = parse_real(value);
-        if (v != std::floor(v)) throw std::invalid_argument("not an integer: \"" + value + "\"");
-        **i = static_cast<std::int64_t>(v);
-      } else if (auto* b = std::get_if<bool*>(&f.target)) {
-        **b = parse_bool(value);
-      } else if (auto* s = std::get_if<std::string*>(&f.target)) {
-        **s = value;
-      } else if (auto* v = std::get_if<std::vector<double>*>(&f.target)) {
-        (*v)->clear();
-        std::stringstream items(value);
-        for (std::string item; std::getline(items, item, ',');)
-          if (!item.empty()) (*v)->push_back(parse_real(item));
-      }
-    } catch (const std::logic_error& e) {
-      throw std::invalid_argument(e.what());
-    }
-    return;
-  }
-  throw std::invalid_argument(fmt::format("unknown agent parameter \"{}\"", key));
+  read_assignment(key + "=" + value, fields, "agent", "agent parameter");
 }
 
 void apply_override(AgentConfig& config, const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos)
-    throw std::invalid_argument("--set \"" + assignment + "\": expected key=value");
-  try {
-    set_parameter(config, assignment.substr(0, eq), assignment.substr(eq + 1));
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(fmt::format("--set {}: {}", assignment, e.what()));
-  }
+  FieldList fields;
+  config.describe(fields);
+  read_assignment(assignment, fields, "agent", "--set");
 }
 
 nlohmann::json config_to_json(const AgentConfig& config) {
   AgentConfig copy = config;
   FieldList fields;
   copy.describe(fields);
-  nlohmann::json out = nlohmann::json::object();
-  for (const FieldSpec& f : fields.fields())
-    std::visit([&](auto* target) { out[f.key] = *target; }, f.target);
-  return out;
+  return fields_to_json(fields);
 }
 
 AgentConfig config_from_json(const nlohmann::json& json) {
   AgentConfig config;
   FieldList fields;
   config.describe(fields);
-  for (const auto& [key, value] : json.items()) {
-    bool found = false;
-    for (const FieldSpec& f : fields.fields()) {
-      if (f.key != key) continue;
-      found = true;
-      try {
-        std::visit([&](auto* target) { value.get_to(*target); }, f.target);
-      } catch (const nlohmann::json::exception&) {
-        std::string shown = value.dump();
-        if (shown.size() > 60) shown = shown.substr(0, 60) + "...";
-        throw std::invalid_argument(fmt::format(
-            "agent configuration {} = {}: not a value of this parameter's type", key, shown));
-      }
-    }
-    if (!found) throw std::invalid_argument("agent configuration has unknown key \"" + key + "\"");
-  }
+  read_fields(json, fields, "agent", "agent configuration");
   return config;
 }
 

@@ -52,6 +52,10 @@ struct CellKind {
   // the drl kind that `ssmc` leaves out): its name. A cell or study that needs the kind then
   // throws KindInOtherProgram instead of skipping it.
   std::string program = {};
+  // Optional: Markdown tables of the options the kind declares with describe() (their defaults
+  // and ranges; offline: the solver's and each algorithm's, drl: the agent's), printed by
+  // `ssmc options` after the option list.
+  std::function<std::string()> option_tables = {};
 
   // The declaration of option `key`, or nullptr when the kind has no such option.
   const OptionSpec* option(std::string_view key) const;
@@ -68,6 +72,10 @@ struct KindInOtherProgram : std::runtime_error {
 };
 
 const std::vector<CellKind>& cell_kinds();
+// `ssmc options`: for each kind (or the one named), its description, its options and the tables
+// of declared fields, as Markdown generated from the declarations (docs/options.md is this text).
+// Throws KindInOtherProgram for a kind built into the other program, before anything is printed.
+std::string options_reference(std::string_view kind = {});
 // Throws std::invalid_argument listing the known kinds.
 const CellKind& find_cell_kind(std::string_view name);
 CellResult run_cell(const Cell& cell);

@@ -3,11 +3,47 @@
 // the others; validate() names every rule a field breaks.
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
+#include "ssmc/parameter_table.hpp"
 #include "ssmc/solvers/local_solver.hpp"
 
 namespace ssmc::solvers {
+
+// pagmo::nsga2's own parameters (Deb, Pratap, Agarwal, Meyarivan, "A fast and elitist
+// multiobjective genetic algorithm: NSGA-II", IEEE TEC 6(2), 2002): simulated binary crossover and
+// polynomial mutation. The defaults are the paper's and pagmo's, with Deb's mutation rate 1/n.
+struct Nsga2Parameters {
+  double crossover_probability = 0.95;
+  double crossover_distribution = 10.0;  // eta_c
+  double mutation_probability = 0.0;     // 0: 1 / (decision variables), as Deb et al. advise
+  double mutation_distribution = 50.0;   // eta_m
+  void describe(FieldList& fields);
+};
+
+// pagmo::nspso's own parameters (Li, "A non-dominated sorting particle swarm optimizer for
+// multiobjective optimization", GECCO 2003), pagmo 2.18's defaults.
+struct NspsoParameters {
+  double inertia = 0.6;                     // omega
+  double cognitive = 2.0;                   // c1
+  double social = 2.0;                      // c2
+  double constriction = 1.0;                // chi
+  double velocity_fraction = 0.5;           // v_coeff: largest speed / box width
+  std::size_t leader_selection_range = 60;  // percent of the front the leader is drawn from
+  std::string diversity = "crowding distance";
+  void describe(FieldList& fields);
+};
+
+// MOPSO's own parameters (Coello Coello, Toscano Pulido, Salazar Lechuga, "Handling multiple
+// objectives with particle swarm optimization", IEEE TEC 8(3), 2004, Secs. III-B and IV-E).
+struct MopsoParameters {
+  double inertia = 0.4;        // W
+  std::size_t divisions = 30;  // of the adaptive grid, per objective
+  double cube_fitness = 10.0;  // x of the hypercube fitness x / (members in it)
+  double mutation_rate = 0.5;  // share of the iterations the mutation lasts
+  void describe(FieldList& fields);
+};
 
 struct SolverOptions {
   // Gradient sweeps: number of weights (weighted sum) or of epsilon values (epsilon-constraint).
@@ -34,7 +70,16 @@ struct SolverOptions {
   // Ipopt: the problem's exact Lagrangian Hessian where it has one, or limited-memory L-BFGS
   // (docs/solvers.md measures both on the SSMCMOP).
   HessianChoice hessian = HessianChoice::exact;
+  // Each algorithm's own parameters, read as the tables nsga2 = {...}, nspso = {...},
+  // mopso = {...} of a solver's options.
+  Nsga2Parameters nsga2;
+  NspsoParameters nspso;
+  MopsoParameters mopso;
 
+  // The fields a study or `ssmc solve` may set, with their docs and ranges (the one option
+  // reader, ssmc/option_reader.hpp, reads them). Not here: seed (the cell's), warm_start and
+  // objective_scales (made by the problem setup), hessian (an enum, read by name).
+  void describe(FieldList& fields);
   // Throws std::invalid_argument naming the field, the value and the rule.
   void validate() const;
 };

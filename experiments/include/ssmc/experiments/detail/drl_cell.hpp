@@ -12,6 +12,9 @@
 namespace ssmc::experiments::detail {
 
 std::vector<std::string> drl_algorithm_names();
+// The agent's fields (AgentConfig::describe) with the defaults a drl cell starts from, as the
+// Markdown table of the `agent` option.
+std::string drl_agent_option_tables();
 
 // Training: `episodes` episodes on seeds derive_seed(cell seed, "train-episode", k), evaluated
 // every `evaluation_every` episodes on the trainer's fixed evaluation seeds (the same for every

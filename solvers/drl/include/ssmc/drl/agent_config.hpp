@@ -121,15 +121,16 @@ struct AgentConfig {
   std::vector<double> judging_weights(std::size_t reward_size) const;
 };
 
-// Sets the field `key` from its text; throws std::invalid_argument for an unknown key or an
-// unparsable value (the message names neither the key's source nor the value's).
+// The field `key` from its text, through the one option reader (ssmc/option_reader.hpp): the
+// value in TOML syntax, a bare word as text. Throws ssmc::ScenarioError (a std::invalid_argument)
+// naming the key, the value and the rule, for an unknown key, a wrong type or a value out of range.
 void set_parameter(AgentConfig& config, const std::string& key, const std::string& value);
-// Reads a "key=value" override (the CLI's --set) into `config`; the errors of set_parameter,
-// prefixed with "--set key=value: ".
+// A "key=value" override (the CLI's --set): "--set: agent.batch_size = 0: must be >= 1".
 void apply_override(AgentConfig& config, const std::string& assignment);
 
 // Every field by its key, and back (checkpoints and trainer.json record the configuration so
-// `ssmc evaluate` can rebuild the agent). Unknown keys throw std::invalid_argument.
+// `ssmc evaluate` can rebuild the agent), through the same reader: unknown keys, wrong types and
+// values out of range throw.
 nlohmann::json config_to_json(const AgentConfig& config);
 AgentConfig config_from_json(const nlohmann::json& json);
 
