@@ -2,8 +2,12 @@
 # Exports a result database into the repository's results/ folder, so that a reader can redraw every
 # table and figure without running anything:
 #   OUT/paper.db            a consistent snapshot of the database (SQLite's online backup, safe while
-#                           a sweep is still writing), when it is at most SSMC_EXPORT_MAX_MB (20) MB
-#   OUT/report/             `ssmc report` of every experiment in it: Markdown, CSV, JSON
+#                           a sweep is still writing), when it is at most SSMC_EXPORT_MAX_MB (20) MB;
+#   OUT/paper.db.xz         else the snapshot xz-compressed, when that is at most that size
+#                           (scripts/make-figures.sh reads it as it is)
+#   OUT/report/             `ssmc report` of every experiment in it: Markdown, CSV, JSON; where a
+#                           database copy is kept, without the per-run folders (fronts/,
+#                           trajectories/: megabytes that `ssmc report --db` of the copy rewrites)
 #   OUT/PROVENANCE.md       the commands, the commits, the machine, per experiment the cells done
 #                           and the compute they took (sum of the cells' wall times)
 # Usage: scripts/export-results.sh DB OUT [SWEEP-COMMAND ...]
@@ -27,19 +31,36 @@ max_mb="${SSMC_EXPORT_MAX_MB:-20}"
 mkdir -p "$out"
 
 snapshot="$(mktemp "$out/.paper.db.XXXXXX")"
-trap 'rm -f "$snapshot"' EXIT
-sqlite3 "$db" ".backup '$snapshot'"
+trap 'rm -f "$snapshot" "$snapshot-wal" "$snapshot-shm"' EXIT
+# Read-only: a connection that can write might, closing as the last one, checkpoint and remove the
+# -wal file of a sweep that runs a build without the lock fix (docs/experiments.md).
+sqlite3 -readonly "$db" ".backup '$snapshot'"
 size_mb=$(( $(stat -c %s "$snapshot") / 1048576 ))
 rm -rf "$out/report.new"
 "$ssmc" report --db "$snapshot" --out "$out/report.new" > /dev/null
 rm -rf "$out/report"
 mv "$out/report.new" "$out/report"
+rm -f "$out/paper.db" "$out/paper.db.xz"
 if [ "$size_mb" -le "$max_mb" ]; then
-  mv "$snapshot" "$out/paper.db"
+  cp "$snapshot" "$out/paper.db"
   kept="\`paper.db\` ($size_mb MB, a snapshot of the database)"
 else
-  rm -f "$out/paper.db"
-  kept="no database copy ($size_mb MB is over SSMC_EXPORT_MAX_MB = $max_mb MB): the CSV of \`report/\` only"
+  xz -T1 -6 -c "$snapshot" > "$out/paper.db.xz.new"
+  xz_mb=$(( $(stat -c %s "$out/paper.db.xz.new") / 1048576 ))
+  if [ "$xz_mb" -le "$max_mb" ]; then
+    mv "$out/paper.db.xz.new" "$out/paper.db.xz"
+    kept="\`paper.db.xz\` (the $size_mb MB snapshot of the database, xz-compressed to $xz_mb MB; \`xz -dk\` it, or pass it to scripts/make-figures.sh as it is)"
+  else
+    rm -f "$out/paper.db.xz.new"
+    kept="no database copy ($size_mb MB, $xz_mb MB compressed, is over SSMC_EXPORT_MAX_MB = $max_mb MB): the CSV of \`report/\` only"
+  fi
+fi
+
+if [ -f "$out/paper.db" ] || [ -f "$out/paper.db.xz" ]; then
+  rm -rf "$out"/report/*/fronts "$out"/report/*/trajectories
+  kept="$kept, and \`report/\` without its per-run fronts/ and trajectories/ folders (\`ssmc report --db\` of the copy writes them)"
+else
+  kept="$kept, and \`report/\` (\`ssmc report\` of it)"
 fi
 
 {
@@ -48,7 +69,7 @@ fi
   echo "- exported: $(date -u +%Y-%m-%dT%H:%M:%SZ) from \`$db\` by \`scripts/export-results.sh\`"
   echo "- repository commit at export: \`$(git -C "$here" rev-parse HEAD)\`$(git -C "$here" diff --quiet HEAD -- . ':!results' || echo ' (with uncommitted changes)')"
   echo "- machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')"
-  echo "- kept: $kept, and \`report/\` (\`ssmc report\` of it)"
+  echo "- kept: $kept"
   echo
   if [ $# -gt 0 ]; then
     echo "## Commands"
@@ -62,7 +83,7 @@ fi
   echo
   echo "| experiment | cells registered | done | failed | compute (sum of cell wall times) |"
   echo "|---|---:|---:|---:|---:|"
-  sqlite3 -separator ' | ' "$db" "
+  sqlite3 -readonly -separator ' | ' "$snapshot" "
     SELECT e.experiment, e.run_count,
            (SELECT COUNT(*) FROM runs r WHERE r.experiment = e.experiment AND r.status = 'done'),
            (SELECT COUNT(*) FROM runs r WHERE r.experiment = e.experiment AND r.status = 'failed'),
@@ -73,7 +94,7 @@ fi
   echo
   echo "| experiment | solver | runs | compute |"
   echo "|---|---|---:|---:|"
-  sqlite3 -separator ' | ' "$db" "
+  sqlite3 -readonly -separator ' | ' "$snapshot" "
     SELECT experiment, solver, COUNT(*), printf('%.2f h', SUM(wall_s) / 3600.0) FROM runs
     WHERE status = 'done' GROUP BY experiment, solver ORDER BY experiment, solver" |
     sed 's/^/| /; s/$/ |/'

@@ -23,12 +23,19 @@ if [ ! -f "$db" ]; then
   exit 2
 fi
 if [ $# -gt 0 ]; then notebooks=("$@"); else notebooks=("$here"/notebooks/*.ipynb); fi
+# An export's compressed database (scripts/export-results.sh): read from a decompressed copy.
+unpacked=""
+if [[ "$db" == *.xz ]]; then
+  unpacked="$(mktemp -d)"
+  xz -dc "$db" > "$unpacked/$(basename "${db%.xz}")"
+  db="$unpacked/$(basename "${db%.xz}")"
+fi
 
 # Debian's interpreter, whatever python3 is first on PATH (a pyenv lacks the packages); its own
 # kernelspec in a private JUPYTER_PATH so the notebooks run on /usr/bin/python3 and nothing else.
 python=/usr/bin/python3
 kernels="$(mktemp -d)"
-trap 'rm -rf "$kernels"' EXIT
+trap 'rm -rf "$kernels" ${unpacked:+"$unpacked"}' EXIT
 "$python" -m ipykernel install --prefix "$kernels" --name python3 > /dev/null 2>&1
 export JUPYTER_PATH="$kernels/share/jupyter"
 export SSMC_DB="$db" SSMC_FIGURES="$out/figures" MPLBACKEND="module://matplotlib_inline.backend_inline"
