@@ -12,11 +12,13 @@
 #include "ssmc/atomic_file.hpp"
 #include "ssmc/experiments/cell.hpp"
 #include "ssmc/experiments/cell_kinds.hpp"
+#include "ssmc/experiments/detail/sweep_ledger.hpp"
 #include "ssmc/experiments/evaluate.hpp"
 #include "ssmc/experiments/report.hpp"
 #include "ssmc/experiments/result_store.hpp"
 #include "ssmc/experiments/study.hpp"
 #include "ssmc/experiments/sweep.hpp"
+#include "ssmc/option_reader.hpp"
 #include "ssmc/pareto/front.hpp"
 #include "ssmc/scenario.hpp"
 
@@ -48,10 +50,9 @@ void print_status(const SweepArguments& a) {
   ResultStore store = ResultStore::open_existing(a.database);
   if (!a.study_file.empty()) {
     const Study study = load_study(a.study_file, chosen_variant(a));
-    const auto all = expand_cells(study);
-    const auto cells = a.only.empty() ? all
-                                      : select_cells(all, parse_cell_filter(a.only, "--only"),
-                                                     study.experiment() + ": --only");
+    SweepOptions selection;
+    selection.only = parse_cell_filter(a.only, "--only");
+    const auto cells = detail::cells_to_sweep(study, selection).cells;
     const auto done = store.done_keys(study.experiment());
     std::size_t finished = 0;
     for (const auto& c : cells) finished += done.count(c.key);
@@ -101,32 +102,6 @@ struct SolveArguments {
   std::vector<std::string> settings;  // --set key=value
 };
 
-// One `--set key=value` of `ssmc solve` into the cell's options: the key dotted into an option
-// table (nsga2.crossover_probability), the value read as JSON where it parses and as text
-// otherwise. The cell kind checks it as it checks a study's (docs/options.md).
-void set_option(nlohmann::json& options, const std::string& assignment) {
-  const std::size_t equals = assignment.find('=');
-  if (equals == std::string::npos || equals == 0)
-    throw std::invalid_argument(fmt::format(
-        "--set \"{}\": expected key=value (e.g. nsga2.crossover_probability=0.9)", assignment));
-  const std::string key = assignment.substr(0, equals);
-  const std::string text = assignment.substr(equals + 1);
-  nlohmann::json value = nlohmann::json::parse(text, nullptr, false);
-  if (value.is_discarded()) value = text;
-  nlohmann::json* at = &options;
-  for (std::size_t start = 0;;) {
-    const std::size_t dot = key.find('.', start);
-    const std::string part = key.substr(start, dot == std::string::npos ? dot : dot - start);
-    if (dot == std::string::npos) {
-      (*at)[part] = std::move(value);
-      return;
-    }
-    at = &(*at)[part];
-    if (!at->is_object()) *at = nlohmann::json::object();
-    start = dot + 1;
-  }
-}
-
 // `ssmc solve` is one cell of the offline kind of the method registry: its options are checked
 // as a study's are, and its front rows are those a sweep stores for the same (solver, seed).
 void run_solve_command(const SolveArguments& a) {
@@ -136,7 +111,10 @@ void run_solve_command(const SolveArguments& a) {
                             {"population", a.population},
                             {"max_evaluations_per_point", a.max_iterations},
                             {"hessian", a.hessian}};
-  for (const auto& assignment : a.settings) set_option(options, assignment);
+  // The same key=value syntax as ssmc train --set (ssmc/option_reader.hpp); the cell kind checks
+  // the values as it checks a study's.
+  for (const auto& assignment : a.settings)
+    options.merge_patch(parse_assignment(assignment, "--set"));
   const Cell cell = make_cell("solve", load_scenario_or_default(a.scenario), "offline", a.solver,
                               options, a.seed);
   const CellResult result = run_cell(cell);

@@ -247,17 +247,11 @@ nlohmann::json toml_to_json(const toml::node& node) {
 
 // A value in TOML syntax; nullopt when it is not one.
 std::optional<toml::table> parse_value(const std::string& text) {
-#if TOML_EXCEPTIONS
   try {
     return toml::parse("value = " + text);
   } catch (const toml::parse_error&) {
     return std::nullopt;
   }
-#else
-  toml::parse_result parsed = toml::parse("value = " + text);
-  if (!parsed) return std::nullopt;
-  return std::move(parsed).table();
-#endif
 }
 
 }  // namespace
@@ -273,21 +267,21 @@ void read_fields(const nlohmann::json& object, const FieldList& fields, const st
   detail::apply_toml_fields(table, fields, where, detail::TomlDocument{source, {}});
 }
 
-void read_assignment(std::string_view assignment, const FieldList& fields, const std::string& where,
-                     const std::string& source) {
+nlohmann::json parse_assignment(std::string_view assignment, const std::string& source,
+                                const FieldList* fields) {
   const std::size_t equals = assignment.find('=');
   if (equals == std::string_view::npos || equals == 0)
     throw ScenarioError(fmt::format("{}: \"{}\": expected key=value", source, assignment));
   const std::string key(assignment.substr(0, equals));
   const std::string text(assignment.substr(equals + 1));
-  // The dotted key down to the list of fields it names, for the value's type.
   std::vector<std::string> path;
   for (std::size_t start = 0; start <= key.size();) {
     const std::size_t dot = std::min(key.find('.', start), key.size());
     path.push_back(key.substr(start, dot - start));
     start = dot + 1;
   }
-  const FieldList* list = &fields;
+  // The dotted key down to the field it names, for the value's type (a list may lack brackets).
+  const FieldList* list = fields;
   for (std::size_t k = 0; k + 1 < path.size() && list; ++k) {
     const FieldSection* section = list->section(path[k]);
     list = section ? section->fields.get() : nullptr;
@@ -298,10 +292,16 @@ void read_assignment(std::string_view assignment, const FieldList& fields, const
   std::optional<toml::table> parsed = parse_value(text);
   if (!parsed && is_list && (text.empty() || text.front() != '['))
     parsed = parse_value("[" + text + "]");
-  // { path[0]: { path[1]: ... value } }, read as JSON input is, so that both give one message.
+  // { path[0]: { path[1]: ... value } }
   nlohmann::json nested = parsed ? toml_to_json(*parsed->get("value")) : nlohmann::json(text);
   for (std::size_t k = path.size(); k-- > 0;) nested = nlohmann::json{{path[k], std::move(nested)}};
-  read_fields(nested, fields, where, source);
+  return nested;
+}
+
+void read_assignment(std::string_view assignment, const FieldList& fields, const std::string& where,
+                     const std::string& source) {
+  // Read as JSON input is, so that both give one message.
+  read_fields(parse_assignment(assignment, source, &fields), fields, where, source);
 }
 
 nlohmann::json fields_to_json(const FieldList& fields) {

@@ -23,6 +23,13 @@ void read_fields(const nlohmann::json& object, const FieldList& fields, const st
 void read_assignment(std::string_view assignment, const FieldList& fields, const std::string& where,
                      const std::string& source);
 
+// One `key=value` as the nested JSON object read_assignment reads ({"nsga2":
+// {"crossover_probability": 0.9}}), for a caller that gathers options as JSON (`ssmc solve --set`).
+// `fields`, when given, types the value (a list without brackets); throws ScenarioError naming
+// `source` without '='.
+nlohmann::json parse_assignment(std::string_view assignment, const std::string& source,
+                                const FieldList* fields = nullptr);
+
 // The fields' current values, sections as nested objects (what read_fields reads back).
 nlohmann::json fields_to_json(const FieldList& fields);
 
