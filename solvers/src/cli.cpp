@@ -28,10 +28,11 @@ void print_and_write(const std::filesystem::path& dir, const SolverResult& resul
     feasible += row.feasible;
     fmt::print(
         "{:<12} {:<16} played: f1={:.6f} bit/s/Hz  f2={:.4f} J  violation_share={}  {}  "
-        "(solver: f1={:.6f} violation={:.2e} {}  it={} ev={} {:.2f}s)\n",
+        "(solver: f1={:.6f} violation={:.2e} {} [{}]  it={} ev={} {:.2f}s)\n",
         result.solver, p.label, row.objectives[0], row.objectives[1], *row.extra("violation_share"),
         row.feasible ? "feasible" : "INFEASIBLE", -p.objectives[0], p.constraint_violation,
-        p.stats.status, p.stats.iterations, p.stats.evaluations, p.stats.seconds);
+        p.stats.status, to_string(p.stats.outcome), p.stats.iterations, p.stats.evaluations,
+        p.stats.seconds);
   }
   fmt::print("{} ({}): {} points, {} feasible when played, {} evaluations, {:.2f} s\n",
              result.solver, to_string(mode), result.points.size(), feasible, result.evaluations,

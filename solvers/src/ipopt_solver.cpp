@@ -171,6 +171,26 @@ class Adapter final : public Ipopt::TNLP {
 constexpr double kWarmStartBarrier = 1e-4;
 constexpr double kWarmStartPush = 1e-6;
 
+SolveOutcome outcome_of(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded:
+      return SolveOutcome::converged;
+    case Ipopt::Solved_To_Acceptable_Level:
+    case Ipopt::Feasible_Point_Found:
+      return SolveOutcome::acceptable;
+    case Ipopt::Maximum_Iterations_Exceeded:
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return SolveOutcome::budget;
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return SolveOutcome::stalled;
+    case Ipopt::Infeasible_Problem_Detected:
+    case Ipopt::Restoration_Failed:
+      return SolveOutcome::infeasible;
+    default:
+      return SolveOutcome::failed;
+  }
+}
+
 std::string status_name(Ipopt::ApplicationReturnStatus status) {
   switch (status) {
     case Ipopt::Solve_Succeeded:
@@ -265,6 +285,7 @@ LocalSolution solve_with_ipopt(const ScalarisedProblem& problem, std::span<const
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   solution.x = adapter->final_x();
   solution.status = status_name(status);
+  solution.outcome = outcome_of(status);
   solution.converged =
       status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   solution.iterations = adapter->iterations();

@@ -77,6 +77,23 @@ std::string result_name(nlopt::result r) {
   }
 }
 
+SolveOutcome outcome_of(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS:
+    case nlopt::STOPVAL_REACHED:
+    case nlopt::FTOL_REACHED:
+    case nlopt::XTOL_REACHED:
+      return SolveOutcome::converged;
+    case nlopt::MAXEVAL_REACHED:
+    case nlopt::MAXTIME_REACHED:
+      return SolveOutcome::budget;
+    case nlopt::ROUNDOFF_LIMITED:
+      return SolveOutcome::stalled;
+    default:
+      return SolveOutcome::failed;
+  }
+}
+
 }  // namespace
 
 LocalSolution solve_with_nlopt(const ScalarisedProblem& problem, NloptAlgorithm algorithm,
@@ -125,10 +142,12 @@ LocalSolution solve_with_nlopt(const ScalarisedProblem& problem, NloptAlgorithm 
   try {
     const nlopt::result r = optimizer.optimize(solution.x, value);
     solution.status = result_name(r);
+    solution.outcome = outcome_of(r);
     solution.converged = r > 0;
   } catch (const nlopt::roundoff_limited&) {
     // x holds the best point found; NLopt says it could not make progress, which is a status.
     solution.status = "roundoff_limited";
+    solution.outcome = SolveOutcome::stalled;
   } catch (const nlopt::forced_stop&) {
     if (context.error) std::rethrow_exception(context.error);
     solution.status = "forced_stop";

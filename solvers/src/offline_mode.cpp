@@ -66,6 +66,7 @@ PlayedSolution play_solution(const Scenario& scenario, std::uint64_t seed, const
                         {{"mode", std::string(to_string(mode))},
                          {"label", point.label},
                          {"status", point.stats.status},
+                         {"outcome", std::string(to_string(point.stats.outcome))},
                          {"iterations", std::to_string(point.stats.iterations)},
                          {"evaluations", std::to_string(point.stats.evaluations)},
                          {"seconds", shortest(point.stats.seconds)},

@@ -1,5 +1,7 @@
 #include "ssmc/solvers/options.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -74,34 +76,19 @@ void SolverOptions::describe(FieldList& f) {
 }
 
 void SolverOptions::validate() const {
-  std::string errors;
-  auto rule = [&](bool ok, const std::string& text) {
-    if (!ok) errors += (errors.empty() ? "" : "; ") + text;
-  };
-  rule(points >= 2, "points = " + std::to_string(points) + " must be >= 2");
-  rule(population >= 4, "population = " + std::to_string(population) + " must be >= 4");
-  rule(budget_evaluations >= population,
-       "budget_evaluations = " + std::to_string(budget_evaluations) +
-           " must be >= population = " + std::to_string(population));
-  rule(archive_size >= 2, "archive_size = " + std::to_string(archive_size) + " must be >= 2");
-  rule(std::isfinite(feasibility_tolerance) && feasibility_tolerance >= 0.0,
-       "feasibility_tolerance = " + std::to_string(feasibility_tolerance) +
-           " must be finite and >= 0");
-  rule(
-      max_evaluations_per_point >= 1,
-      "max_evaluations_per_point = " + std::to_string(max_evaluations_per_point) + " must be >= 1");
-  rule(std::isfinite(relative_tolerance) && relative_tolerance > 0.0,
-       "relative_tolerance = " + std::to_string(relative_tolerance) + " must be finite and > 0");
-  rule(std::isfinite(penalty_weight) && penalty_weight > 0.0,
-       "penalty_weight = " + std::to_string(penalty_weight) + " must be finite and > 0");
-  for (double s : objective_scales)
-    rule(std::isfinite(s) && s > 0.0,
-         "objective_scales entry " + std::to_string(s) + " must be finite and > 0");
-  if (!errors.empty()) throw std::invalid_argument("solver options: " + errors);
+  // Each field's own range, from its declaration (describe); then the rules between fields.
   SolverOptions copy = *this;
   FieldList fields;
   copy.describe(fields);
   check_field_ranges(fields, "solver options");
+  if (budget_evaluations < population)
+    throw std::invalid_argument(fmt::format(
+        "solver options.budget_evaluations = {}: must be >= solver options.population = {}",
+        budget_evaluations, population));
+  for (std::size_t k = 0; k < objective_scales.size(); ++k)
+    if (!(std::isfinite(objective_scales[k]) && objective_scales[k] > 0.0))
+      throw std::invalid_argument(fmt::format(
+          "solver options.objective_scales[{}] = {}: must be > 0", k, objective_scales[k]));
 }
 
 }  // namespace ssmc::solvers

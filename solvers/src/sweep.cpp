@@ -66,7 +66,8 @@ const SolvedPoint& solve_point(const problem::Problem& problem, const LocalSolve
   point.objectives = value.objectives;
   point.constraint_violation = problem::constraint_violation(problem.bounds(), value, solution.x);
   point.feasible = point.constraint_violation <= options.feasibility_tolerance;
-  point.stats = {solution.status, solution.iterations, solution.evaluations + 1, solution.seconds};
+  point.stats = {solution.status, solution.iterations, solution.evaluations + 1, solution.seconds,
+                 solution.outcome};
   const bool good_neighbour = point.feasible && solution.converged;
   duals = good_neighbour ? std::move(solution.multipliers) : std::move(settings.dual_start);
   result.evaluations += point.stats.evaluations;

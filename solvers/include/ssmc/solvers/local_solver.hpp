@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ssmc/solvers/result.hpp"
 #include "ssmc/solvers/scalarised_problem.hpp"
 
 namespace ssmc::solvers {
@@ -43,7 +44,11 @@ struct LocalSolution {
   std::vector<double> x;
   double objective = 0.0;  // the scalarised objective at x
   std::string status;      // the library's exit status, in its words
-  bool converged = false;  // the library reported success (feasibility is checked separately)
+  SolveOutcome outcome = SolveOutcome::failed;
+  // The library reported success (feasibility is checked separately): NLopt's result > 0, which
+  // includes an exhausted budget, Ipopt's converged or acceptable. The warm-start rule
+  // (sweep.cpp) reads this flag, so its neighbours are those the library called successful.
+  bool converged = false;
   int iterations = -1;
   long evaluations = 0;
   double seconds = 0.0;

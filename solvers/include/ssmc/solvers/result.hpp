@@ -4,15 +4,30 @@
 #include <cstddef>
 #include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace ssmc::solvers {
+
+// How a solver's run for one point ended, in the same words for every library; the library's own
+// status stays beside it as text. NLopt reports both a met tolerance and an exhausted evaluation
+// budget as success (result > 0); the outcome tells them apart.
+enum class SolveOutcome {
+  converged,   // a tolerance or stop value met (Ipopt: Solve_Succeeded)
+  acceptable,  // Ipopt: Solved_To_Acceptable_Level
+  budget,      // the evaluation, iteration or time budget ran out (swarms: their generations)
+  stalled,     // no further progress (NLopt roundoff_limited, Ipopt's search direction too small)
+  infeasible,  // the library gave up on feasibility (Ipopt: infeasible, restoration failed)
+  failed,      // any other error or stop
+};
+std::string_view to_string(SolveOutcome outcome) noexcept;
 
 struct PointStats {
   std::string status;    // the library's own exit status, in its words
   int iterations = -1;   // -1: the library does not report iterations (NLopt)
   long evaluations = 0;  // problem evaluations (value or value with gradient)
   double seconds = 0.0;  // wall time of this point (swarm: of the whole run)
+  SolveOutcome outcome = SolveOutcome::budget;
 };
 
 struct SolvedPoint {
