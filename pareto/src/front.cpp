@@ -191,39 +191,54 @@ std::string format_front_csv(const Front& columns, const std::function<bool(Fron
   return out;
 }
 
-void visit_front_csv(std::string_view text, std::string_view source,
-                     const std::function<void(const Front&)>& on_columns,
-                     const std::function<void(const FrontPoint&)>& on_point) {
-  Front front;  // the columns; never holds points
-  bool have_directions = false;
-  bool have_header = false;
-  std::size_t column_count = 0;
-  std::size_t feasible_index = 0;
-  std::vector<std::string> extra_names;
-  FrontPoint point;  // reused from row to row, so its strings keep their capacity
+namespace {
 
-  auto read_directions = [&](const detail::CsvRecord& record) {
+// The front format read record by record (docs/front_format.md): the '# directions:' comment,
+// the header, then the rows. The columns are handed over once the header is read; each row is
+// handed over in one FrontPoint reused from row to row, so its strings keep their capacity.
+class FrontCsvReader {
+ public:
+  FrontCsvReader(std::string_view source, const std::function<void(const Front&)>& on_columns,
+                 const std::function<void(const FrontPoint&)>& on_point)
+      : source_(source), on_columns_(on_columns), on_point_(on_point) {}
+
+  void read(const detail::CsvRecord& record) {
+    if (have_header_)
+      read_row(record);
+    else if (record.comment)
+      read_directions(record);
+    else
+      read_header(record);
+  }
+
+  void finish() const {
+    if (!have_header_)
+      throw std::invalid_argument(std::string(source_) + ": no header line (solver,scenario,...)");
+  }
+
+ private:
+  void read_directions(const detail::CsvRecord& record) {
     const std::string_view comment = trim(record.fields[0]);
     if (comment.substr(0, directions_key.size()) != directions_key) return;
-    const Located at(source, record.line);
-    if (have_directions) at.fail("a second '# directions:' line");
+    const Located at(source_, record.line);
+    if (have_directions_) at.fail("a second '# directions:' line");
     std::string_view list = comment.substr(directions_key.size());
     while (true) {
       const std::size_t comma = list.find(',');
       try {
-        front.directions.push_back(parse_direction(list.substr(0, comma)));
+        front_.directions.push_back(parse_direction(list.substr(0, comma)));
       } catch (const std::invalid_argument& e) {
         at.fail(e.what());
       }
       if (comma == std::string_view::npos) break;
       list.remove_prefix(comma + 1);
     }
-    have_directions = true;
-  };
+    have_directions_ = true;
+  }
 
-  auto read_header = [&](const detail::CsvRecord& header) {
-    const Located header_at(source, header.line);
-    if (!have_directions) {
+  void read_header(const detail::CsvRecord& header) {
+    const Located header_at(source_, header.line);
+    if (!have_directions_) {
       header_at.fail("no '# directions: ...' line before the header; the front format needs it");
     }
     const std::vector<std::string>& columns = header.fields;
@@ -235,83 +250,94 @@ void visit_front_csv(std::string_view text, std::string_view source,
     }
     const auto feasible_it = std::find(columns.begin() + 4, columns.end(), feasible_column);
     if (feasible_it == columns.end()) header_at.fail("no 'feasible' column");
-    feasible_index = static_cast<std::size_t>(feasible_it - columns.begin());
-    column_count = columns.size();
-    front.objective_names.assign(columns.begin() + 4, feasible_it);
-    if (front.objective_names.size() != front.directions.size()) {
-      header_at.fail("the header names " + std::to_string(front.objective_names.size()) +
+    feasible_index_ = static_cast<std::size_t>(feasible_it - columns.begin());
+    column_count_ = columns.size();
+    front_.objective_names.assign(columns.begin() + 4, feasible_it);
+    if (front_.objective_names.size() != front_.directions.size()) {
+      header_at.fail("the header names " + std::to_string(front_.objective_names.size()) +
                      " objective columns but '# directions:' lists " +
-                     std::to_string(front.directions.size()));
+                     std::to_string(front_.directions.size()));
     }
-    extra_names.assign(feasible_it + 1, columns.end());
+    extra_names_.assign(feasible_it + 1, columns.end());
     try {
-      Front names_only = front;
+      Front names_only = front_;
       FrontPoint probe;
-      probe.objectives.assign(front.objective_names.size(), 0.0);
-      for (const auto& key : extra_names) probe.extras.emplace_back(key, "");
+      probe.objectives.assign(front_.objective_names.size(), 0.0);
+      for (const auto& key : extra_names_) probe.extras.emplace_back(key, "");
       names_only.points.push_back(std::move(probe));
       names_only.validate();
     } catch (const std::invalid_argument& e) {
       header_at.fail(e.what());
     }
-    have_header = true;
-    on_columns(front);
-  };
+    have_header_ = true;
+    on_columns_(front_);
+  }
 
-  auto read_row = [&](const detail::CsvRecord& record) {
-    const Located at(source, record.line);
+  void read_row(const detail::CsvRecord& record) {
+    const Located at(source_, record.line);
     if (record.comment) at.fail("comment lines are allowed only before the header");
-    if (record.fields.size() != column_count) {
+    if (record.fields.size() != column_count_) {
       at.fail("has " + std::to_string(record.fields.size()) + " fields; the header has " +
-              std::to_string(column_count));
+              std::to_string(column_count_));
     }
     const auto& f = record.fields;
-    point.solver = f[0];
-    point.scenario = f[1];
+    point_.solver = f[0];
+    point_.scenario = f[1];
     {
       const std::string_view s = trim(f[2]);
-      const auto result = std::from_chars(s.data(), s.data() + s.size(), point.seed);
+      const auto result = std::from_chars(s.data(), s.data() + s.size(), point_.seed);
       if (s.empty() || result.ec != std::errc() || result.ptr != s.data() + s.size()) {
         at.fail(3, "seed", "'" + f[2] + "' is not an unsigned 64-bit integer");
       }
     }
-    point.weight = std::numeric_limits<double>::quiet_NaN();
-    if (!trim(f[3]).empty() && !detail::parse_double(f[3], point.weight)) {
+    point_.weight = std::numeric_limits<double>::quiet_NaN();
+    if (!trim(f[3]).empty() && !detail::parse_double(f[3], point_.weight)) {
       at.fail(4, "weight", "'" + f[3] + "' is not a number (leave it empty when not applicable)");
     }
-    point.objectives.resize(front.objective_names.size());
-    for (std::size_t j = 0; j < point.objectives.size(); ++j) {
-      if (!detail::parse_double(f[4 + j], point.objectives[j])) {
-        at.fail(5 + j, front.objective_names[j], "'" + f[4 + j] + "' is not a number");
+    point_.objectives.resize(front_.objective_names.size());
+    for (std::size_t j = 0; j < point_.objectives.size(); ++j) {
+      if (!detail::parse_double(f[4 + j], point_.objectives[j])) {
+        at.fail(5 + j, front_.objective_names[j], "'" + f[4 + j] + "' is not a number");
       }
     }
-    const std::string_view feasible = trim(f[feasible_index]);
+    const std::string_view feasible = trim(f[feasible_index_]);
     if (feasible == "true" || feasible == "1") {
-      point.feasible = true;
+      point_.feasible = true;
     } else if (feasible == "false" || feasible == "0") {
-      point.feasible = false;
+      point_.feasible = false;
     } else {
-      at.fail(feasible_index + 1, "feasible", "'" + f[feasible_index] + "' is not true/false/1/0");
+      at.fail(feasible_index_ + 1, "feasible",
+              "'" + f[feasible_index_] + "' is not true/false/1/0");
     }
-    point.extras.clear();
-    for (std::size_t k = 0; k < extra_names.size(); ++k) {
-      const std::string& value = f[feasible_index + 1 + k];
-      if (!value.empty()) point.extras.emplace_back(extra_names[k], value);
+    point_.extras.clear();
+    for (std::size_t k = 0; k < extra_names_.size(); ++k) {
+      const std::string& value = f[feasible_index_ + 1 + k];
+      if (!value.empty()) point_.extras.emplace_back(extra_names_[k], value);
     }
-    on_point(point);
-  };
-
-  detail::for_each_csv_record(text, source, [&](const detail::CsvRecord& record) {
-    if (have_header)
-      read_row(record);
-    else if (record.comment)
-      read_directions(record);
-    else
-      read_header(record);
-  });
-  if (!have_header) {
-    throw std::invalid_argument(std::string(source) + ": no header line (solver,scenario,...)");
+    on_point_(point_);
   }
+
+  std::string_view source_;
+  const std::function<void(const Front&)>& on_columns_;
+  const std::function<void(const FrontPoint&)>& on_point_;
+  Front front_;  // the columns; never holds points
+  bool have_directions_ = false;
+  bool have_header_ = false;
+  std::size_t column_count_ = 0;
+  std::size_t feasible_index_ = 0;
+  std::vector<std::string> extra_names_;
+  FrontPoint point_;
+};
+
+}  // namespace
+
+void visit_front_csv(std::string_view text, std::string_view source,
+                     const std::function<void(const Front&)>& on_columns,
+                     const std::function<void(const FrontPoint&)>& on_point) {
+  FrontCsvReader reader(source, on_columns, on_point);
+  detail::for_each_csv_record(text, source,
+                              [&](const detail::CsvRecord& record) { reader.read(record); });
+  reader.finish();
 }
 
 Front parse_front_csv(std::string_view text, std::string_view source) {
