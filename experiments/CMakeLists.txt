@@ -15,6 +15,7 @@ set(ssmc_experiments_sources
   src/study.cpp
   src/cell.cpp
   src/cell_filter.cpp
+  src/drl_cell_options.cpp
   src/cell_result.cpp
   src/episode_metrics.cpp
   src/cell_kinds.cpp

@@ -53,8 +53,8 @@ AgentConfig paper_config(const std::string& algorithm) {
   c.algorithm = algorithm;
   c.actor_learning_rate = 3e-4;
   c.critic_learning_rate = 3e-4;
-  c.minibatch_size = 128;  // PPO's B_z
-  c.warmup_steps = 10000;  // the off-policy buffers are filled with this many transitions first
+  c.ppo.minibatch_size = 128;  // PPO's B_z
+  c.warmup_steps = 10000;      // the off-policy buffers are filled with this many transitions first
   c.replay_capacity = 100000;
   return c;
 }
@@ -85,7 +85,7 @@ void BM_PpoUpdate(benchmark::State& state) {
   agent->begin_episode(1, true);
   for (auto _ : state) {
     state.PauseTiming();
-    for (std::int64_t i = 0; i + 1 < c.rollout_steps; ++i) {
+    for (std::int64_t i = 0; i + 1 < c.ppo.rollout_steps; ++i) {
       auto observation = random_observation(s, rng);
       agent->act(observation, true);
       agent->observe(random_transition(s, rng, std::move(observation)));

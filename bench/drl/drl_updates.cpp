@@ -36,11 +36,11 @@ Sizes ssmc_sizes() {
 AgentConfig paper_config(const std::string& algorithm, std::int64_t model_dim, std::int64_t window,
                          bool fused_heads = true) {
   AgentConfig c;
-  c.fused_heads = fused_heads;
+  c.sac.fused_heads = fused_heads;
   c.algorithm = algorithm;
   c.warmup_steps = 0;
-  c.model_dim = model_dim;
-  c.window = window;
+  c.transsac.model_dim = model_dim;
+  c.transsac.window = window;
   c.replay_capacity = 100000;
   return c;
 }

@@ -8,11 +8,15 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
+#include <variant>
 
 #include "ssmc/experiments/detail/cell_options.hpp"
+#include "ssmc/experiments/detail/drl_cell_options.hpp"
 #include "ssmc/experiments/detail/episode_metrics.hpp"
 #include "ssmc/policies.hpp"
 #include "ssmc/reference_rates.hpp"
+#include "ssmc/scenario.hpp"
 #include "ssmc/trajectory_io.hpp"
 #include "ssmc/uav_energy.hpp"
 
@@ -26,27 +30,40 @@
 namespace ssmc::experiments {
 namespace {
 
-template <class T>
-T option(const Cell& cell, const std::string& key, T fallback) {
-  detail::read_option(cell, key, fallback);
-  return fallback;
-}
+// The policy kind's options: the policy's own (PolicyOptions::describe) and the episodes it plays.
+struct PolicyCellOptions {
+  PolicyOptions policy;
+  std::size_t evaluation_seeds = 0;
+  void describe(FieldList& f) {
+    policy.describe(f);
+    f.count("evaluation_seeds", evaluation_seeds,
+            "0: one episode on the cell's seed; n: the row pools n episodes on the seeds "
+            "derive_seed(seed, \"evaluation\", k)");
+  }
+};
 
 CellResult run_policy_cell(const Cell& cell) {
-  PolicyOptions po;
-  po.violation_probability = option(cell, "violation_probability", po.violation_probability);
-  po.grid_points_xy = option(cell, "grid_points_xy", po.grid_points_xy);
-  po.grid_points_z = option(cell, "grid_points_z", po.grid_points_z);
-  po.power_levels = option(cell, "power_levels", po.power_levels);
+  const auto options = detail::read_cell_options<PolicyCellOptions>(cell);
   env::SsmcEnv env(cell.scenario);
-  const std::unique_ptr<Policy> inner = make_policy(cell.name, po);
+  const std::unique_ptr<Policy> inner = make_policy(cell.name, options.policy);
   detail::TimedPolicy policy(*inner);
   std::vector<EpisodeResult> episodes;
-  for (const std::uint64_t seed : detail::played_seeds(cell))
+  for (const std::uint64_t seed : detail::played_seeds(cell, options.evaluation_seeds))
     episodes.push_back(run_episode(env, policy, seed));
   CellResult result = detail::played_result(episodes, cell);
   detail::add_latency(result, policy.seconds());
   return result;
+}
+
+void check_policy_cell(const Cell& cell) {
+  const auto options = detail::read_cell_options<PolicyCellOptions>(cell);
+  PolicyOptions policy = options.policy;
+  try {
+    check_ranges(policy, "policy");
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(
+        fmt::format("{}: solver '{}': {}", cell.experiment, cell.solver, e.what()));
+  }
 }
 
 CellResult run_reference_cell(const Cell& cell) {
@@ -65,22 +82,10 @@ CellResult run_reference_cell(const Cell& cell) {
 
 std::vector<CellKind> make_registry() {
   std::vector<CellKind> kinds;
-  using T = OptionType;
-  // The kinds that end in played episodes: one on the cell's seed, or several (ssmc evaluate).
-  const OptionSpec evaluation_seeds_option{
-      "evaluation_seeds", T::count,
-      "0: one episode on the cell's seed; n: the row pools n episodes on the seeds "
-      "derive_seed(seed, \"evaluation\", k)"};
-  kinds.push_back({"policy",
-                   "scripted policy on the environment, played on the cell's seed",
-                   {{"violation_probability", T::real, "chance level of the C6/C7 bound"},
-                    {"grid_points_xy", T::count, "greedy search grid per horizontal axis"},
-                    {"grid_points_z", T::count, "greedy search grid in altitude"},
-                    {"power_levels", T::count, "greedy candidate powers"},
-                    evaluation_seeds_option},
-                   "",
-                   [] { return policy_names(); },
-                   run_policy_cell});
+  kinds.push_back({"policy", "scripted policy on the environment, played on the cell's seed",
+                   detail::option_specs<PolicyCellOptions>(), "", [] { return policy_names(); },
+                   run_policy_cell, check_policy_cell, "",
+                   [] { return detail::option_table<PolicyCellOptions>(); }});
   kinds.push_back({"reference",
                    "reference secrecy rates (the paper's baselines i and ii): optimal, non_uav",
                    {},
@@ -101,24 +106,9 @@ std::vector<CellKind> make_registry() {
 #else
   kinds.push_back({"offline", offline_description, {}, "built without ssmc::solvers", {}, {}});
 #endif
-  // AgentConfig fields that sweeps vary (solvers/drl/include/ssmc/drl/agent_config.hpp); any
-  // other field through the `agent` table of key = value overrides.
-  const std::vector<OptionSpec> drl_options{
-      {"episodes", T::count, "training episodes"},
-      {"evaluation_every", T::count, "episodes between evaluations"},
-      {"evaluation_episodes", T::count, "episodes of each evaluation"},
-      {"validation_episodes", T::count, "held-out episodes that choose the best snapshot"},
-      {"learning_rate", T::real, "actor and critic learning rate"},
-      {"actor_learning_rate", T::real, "actor learning rate"},
-      {"critic_learning_rate", T::real, "critic learning rate"},
-      {"hidden_width", T::count, "neurons per hidden layer"},
-      {"soft_update", T::real, "soft update rate of the target networks"},
-      {"weight", T::real, "tau_1 of Eq. 19"},
-      {"weight_conditioned", T::boolean, "one policy for every weight"},
-      {"agent", T::table, "any other AgentConfig key = value"},
-      {"checkpoint", T::text,
-       "a folder of ssmc train (DIR/best or DIR/checkpoint): the agent is loaded, not trained"},
-      evaluation_seeds_option};
+  // The cell's own options (DrlCellOptions::describe) and the `agent` table, whose fields the
+  // agent declares (drl/agent_config.hpp); `ssmc`, built without the agent, checks the first.
+  const std::vector<OptionSpec> drl_options = detail::drl_cell_option_specs();
   const std::string drl_description =
       "deep-RL agent trained on the environment of the grid point (or loaded from a checkpoint), "
       "then played on the cell's seed";
@@ -143,6 +133,30 @@ std::vector<CellKind> make_registry() {
 }
 
 }  // namespace
+
+namespace detail {
+
+std::vector<OptionSpec> option_specs(const FieldList& fields) {
+  std::vector<OptionSpec> specs;
+  for (const FieldSpec& f : fields.fields()) {
+    const OptionType type = std::visit(
+        [](auto* target) {
+          using T = std::remove_pointer_t<decltype(target)>;
+          if constexpr (std::is_same_v<T, bool>) return OptionType::boolean;
+          if constexpr (std::is_same_v<T, std::string>) return OptionType::text;
+          if constexpr (std::is_same_v<T, std::size_t> || std::is_same_v<T, int>)
+            return OptionType::count;
+          return OptionType::real;
+        },
+        f.target);
+    specs.push_back({f.key, type, f.doc});
+  }
+  for (const FieldSection& s : fields.sections())
+    specs.push_back({s.key, OptionType::table, s.doc});
+  return specs;
+}
+
+}  // namespace detail
 
 void check_option_value(const OptionSpec& option, const nlohmann::json& value,
                         const std::string& where) {
@@ -207,10 +221,12 @@ std::string kind_reference(const CellKind& kind) {
   if (!kind.unavailable.empty()) return out + fmt::format("Not built: {}.\n", kind.unavailable);
   if (kind.names) out += fmt::format("Names: {}.\n\n", fmt::join(kind.names(), ", "));
   if (kind.options.empty()) return out + "No options.\n";
+  // A kind that declares its options prints the declaration (defaults, ranges, sections);
+  // the plain list is for a kind without one.
+  if (kind.option_tables) return out + kind.option_tables();
   out += "| option | type | meaning |\n|---|---|---|\n";
   for (const auto& o : kind.options)
     out += fmt::format("| `{}` | {} | {} |\n", o.name, type_name(o.type), o.doc);
-  if (kind.option_tables) out += "\n" + kind.option_tables();
   return out;
 }
 
@@ -220,7 +236,20 @@ std::string options_reference(std::string_view name) {
   std::string out;
   for (const auto& kind : cell_kinds())
     if (name.empty() || kind.name == name) out += (out.empty() ? "" : "\n") + kind_reference(kind);
-  if (out.empty()) find_cell_kind(name);  // throws, listing the kinds
+  // The scenario's sections, which every cell's grid point and a study's [scenario] set.
+  if (name.empty() || name == "scenario")
+    out += (out.empty() ? "" : "\n") +
+           std::string(
+               "## `scenario`\n\nThe scenario file's sections (a study's [scenario] "
+               "overrides and grid keys such as `jamming.alice_cancels`), with the "
+               "default scenario's values.\n\n") +
+           scenario_options_markdown(default_scenario());
+  if (out.empty()) {
+    std::vector<std::string> known{"scenario"};
+    for (const auto& kind : cell_kinds()) known.push_back(kind.name);
+    throw std::invalid_argument(
+        fmt::format("ssmc options: '{}' is unknown; known are {}", name, fmt::join(known, ", ")));
+  }
   return out;
 }
 

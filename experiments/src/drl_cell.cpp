@@ -21,21 +21,13 @@
 #include "ssmc/drl/trainer.hpp"
 #include "ssmc/drl/training_environment.hpp"
 #include "ssmc/experiments/detail/cell_options.hpp"
+#include "ssmc/experiments/detail/drl_cell_options.hpp"
 #include "ssmc/experiments/detail/episode_metrics.hpp"
 #include "ssmc/option_reader.hpp"
 #include "ssmc/reference_rates.hpp"
 
 namespace ssmc::experiments::detail {
 namespace {
-
-struct DrlCellOptions {
-  std::size_t episodes = 2000;
-  std::size_t evaluation_every = 80;
-  std::size_t evaluation_episodes = 5;
-  // Model selection as `ssmc train` does it: the snapshot with the best score on this many
-  // held-out validation episodes is the one evaluated on the cell's seed (0: the final agent).
-  std::size_t validation_episodes = 20;
-};
 
 // A folder of the system's temporary directory for one cell's snapshots, removed with the object.
 class ScratchFolder {
@@ -58,39 +50,75 @@ class ScratchFolder {
   std::filesystem::path path_;
 };
 
-drl::AgentConfig agent_config(const Cell& cell) {
+// A cell option and the agent table's field of the same name both given: which one would win
+// is not something a study should have to know, so it is refused.
+void refuse_twice(const Cell& cell, const std::string& key) {
+  const auto agent = cell.options.find("agent");
+  if (agent != cell.options.end() && agent->is_object() && agent->contains(key))
+    throw std::invalid_argument(
+        fmt::format("{}: solver '{}': option {} and option agent.{} both given: give one",
+                    cell.experiment, cell.solver, key, key));
+}
+
+// The agent of the cell: its algorithm (the cell's name) and seed, the ssmc environment's and
+// the scenario's defaults, the cell's shortcuts, then the `agent` table through the agent's own
+// declaration (AgentConfig::describe).
+drl::AgentConfig agent_config(const Cell& cell, const DrlCellOptions& options) {
   drl::AgentConfig config;
   config.algorithm = cell.name;
   config.seed = static_cast<std::int64_t>(cell.seed);
   drl::apply_environment_defaults(config, "ssmc");
   drl::apply_scenario_defaults(config, cell.scenario);
-  double learning_rate = std::nan("");
-  read_option(cell, "learning_rate", learning_rate);
-  if (!std::isnan(learning_rate)) {
-    config.actor_learning_rate = learning_rate;
-    config.critic_learning_rate = learning_rate;
+  const std::string where = fmt::format("{}: solver '{}'", cell.experiment, cell.solver);
+  const auto given = [&](const char* key) { return cell.options.contains(key); };
+  if (given("learning_rate")) {
+    for (const char* key : {"actor_learning_rate", "critic_learning_rate"}) {
+      if (given(key))
+        throw std::invalid_argument(
+            fmt::format("{}: option learning_rate and option {} both given: give one", where, key));
+      refuse_twice(cell, key);
+    }
+    config.actor_learning_rate = options.learning_rate;
+    config.critic_learning_rate = options.learning_rate;
   }
-  read_option(cell, "actor_learning_rate", config.actor_learning_rate);
-  read_option(cell, "critic_learning_rate", config.critic_learning_rate);
-  read_option(cell, "hidden_width", config.hidden_width);
-  read_option(cell, "soft_update", config.soft_update);
-  read_option(cell, "weight_conditioned", config.weight_conditioned);
-  double tau_1 = std::nan("");
-  read_option(cell, "weight", tau_1);
-  if (!std::isnan(tau_1)) {
-    if (!(tau_1 >= 0.0 && tau_1 <= 1.0))
-      throw std::invalid_argument(
-          fmt::format("{}: solver '{}': option weight = {}: tau_1 must lie in [0, 1]",
-                      cell.experiment, cell.solver, tau_1));
-    config.weights = drl::two_objective_weights(tau_1);
+  const auto shortcut = [&](const char* key, auto& field, auto value) {
+    if (!given(key)) return;
+    refuse_twice(cell, key);
+    field = value;
+  };
+  shortcut("actor_learning_rate", config.actor_learning_rate, options.actor_learning_rate);
+  shortcut("critic_learning_rate", config.critic_learning_rate, options.critic_learning_rate);
+  shortcut("hidden_width", config.hidden_width, static_cast<std::int64_t>(options.hidden_width));
+  shortcut("soft_update", config.soft_update, options.soft_update);
+  shortcut("weight_conditioned", config.weight_conditioned, options.weight_conditioned);
+  if (given("weight")) {
+    refuse_twice(cell, "weights");
+    config.weights = drl::two_objective_weights(options.weight);
   }
   if (const auto it = cell.options.find("agent"); it != cell.options.end()) {
+    for (const char* key : {"algorithm", "seed"})
+      if (it->is_object() && it->contains(key))
+        throw std::invalid_argument(
+            fmt::format("{}: option agent.{}: set by the cell (its name and seed), not by options",
+                        where, key));
+    if (it->is_object())
+      for (const auto& [key, value] : it->items())
+        if (const std::string renamed = drl::legacy_agent_key(key); !renamed.empty())
+          throw std::invalid_argument(fmt::format(
+              "{}: option agent.{}: renamed agent.{} (options by algorithm)", where, key, renamed));
     FieldList fields;
     config.describe(fields);
-    read_fields(*it, fields, "agent",
-                fmt::format("{}: solver '{}': option", cell.experiment, cell.solver));
+    read_fields(*it, fields, "agent", where + ": option");
   }
   return config;
+}
+
+// The cell's own options (DrlCellOptions::describe), read with the agent table left to
+// agent_config.
+DrlCellOptions cell_options(const Cell& cell) {
+  Cell without_agent = cell;
+  without_agent.options.erase("agent");
+  return read_cell_options<DrlCellOptions>(without_agent);
 }
 
 // LibTorch's initialisers draw from its one global generator, which each agent seeds in its
@@ -110,8 +138,11 @@ std::string drl_agent_option_tables() {
   drl::apply_scenario_defaults(config, default_scenario());
   FieldList fields;
   config.describe(fields);
-  return "The `agent` table: every field of the agent, with the defaults of a drl cell on the "
-         "default scenario (the cell sets `algorithm` and `seed`):\n\n" +
+  return option_table<DrlCellOptions>() +
+         "\nThe `agent` table (type table): every field of the agent, with the defaults of a drl "
+         "cell on the "
+         "default scenario (the cell sets `algorithm` and `seed`), then each algorithm's "
+         "section:\n\n" +
          fields_markdown(fields, "agent");
 }
 
@@ -119,28 +150,10 @@ std::vector<std::string> drl_algorithm_names() {
   return drl::algorithm_names();
 }
 
-DrlCellOptions cell_options(const Cell& cell) {
-  DrlCellOptions options;
-  read_option(cell, "episodes", options.episodes);
-  read_option(cell, "evaluation_every", options.evaluation_every);
-  read_option(cell, "evaluation_episodes", options.evaluation_episodes);
-  read_option(cell, "validation_episodes", options.validation_episodes);
-  for (const auto& [key, value] : {std::pair{"episodes", options.episodes},
-                                   std::pair{"evaluation_every", options.evaluation_every},
-                                   std::pair{"evaluation_episodes", options.evaluation_episodes}})
-    if (value == 0)
-      throw std::invalid_argument(fmt::format("{}: solver '{}': option {} = 0: must be >= 1",
-                                              cell.experiment, cell.solver, key));
-  return options;
-}
-
 void check_drl_cell(const Cell& cell) {
-  cell_options(cell);
-  played_seeds(cell);
-  std::string checkpoint;
-  read_option(cell, "checkpoint", checkpoint);
-  if (!checkpoint.empty()) checkpoint_state(cell, checkpoint);
-  const drl::AgentConfig config = agent_config(cell);
+  const DrlCellOptions options = cell_options(cell);
+  if (!options.checkpoint.empty()) checkpoint_state(cell, options.checkpoint);
+  const drl::AgentConfig config = agent_config(cell, options);
   try {
     config.validate();
   } catch (const std::invalid_argument& e) {
@@ -192,14 +205,8 @@ nlohmann::json checkpoint_state(const Cell& cell, const std::filesystem::path& f
 
 namespace {
 
-std::string checkpoint_folder(const Cell& cell) {
-  std::string folder;
-  read_option(cell, "checkpoint", folder);
-  return folder;
-}
-
 PreparedAgent train_agent(const Cell& cell, const DrlCellOptions& options) {
-  PreparedAgent prepared{agent_config(cell), nullptr, {}};
+  PreparedAgent prepared{agent_config(cell, options), nullptr, {}};
   const drl::AgentConfig& config = prepared.config;
   auto env = drl::make_ssmc_training_environment(cell.scenario, config);
   if (env->reward_size() != 2)
@@ -287,11 +294,11 @@ PreparedAgent load_agent(const Cell& cell, const std::filesystem::path& folder) 
 }
 
 // The agent's deterministic episodes on the cell's played seeds, under its current weights.
-std::vector<EpisodeResult> play_agent(const Cell& cell, drl::AgentPolicy& policy,
-                                      TimedPolicy* timed) {
+std::vector<EpisodeResult> play_agent(const Cell& cell, const DrlCellOptions& options,
+                                      drl::AgentPolicy& policy, TimedPolicy* timed) {
   env::SsmcEnv played(cell.scenario);
   std::vector<EpisodeResult> episodes;
-  for (const std::uint64_t seed : played_seeds(cell))
+  for (const std::uint64_t seed : played_seeds(cell, options.evaluation_seeds))
     episodes.push_back(timed ? run_episode(played, *timed, seed)
                              : run_episode(played, policy, seed));
   return episodes;
@@ -301,9 +308,9 @@ std::vector<EpisodeResult> play_agent(const Cell& cell, drl::AgentPolicy& policy
 
 CellResult run_drl_cell(const Cell& cell) {
   drl::pin_threads();
-  const std::string checkpoint = checkpoint_folder(cell);
-  PreparedAgent prepared =
-      checkpoint.empty() ? train_agent(cell, cell_options(cell)) : load_agent(cell, checkpoint);
+  const DrlCellOptions options = cell_options(cell);
+  PreparedAgent prepared = options.checkpoint.empty() ? train_agent(cell, options)
+                                                      : load_agent(cell, options.checkpoint);
   const drl::AgentConfig& config = prepared.config;
   drl::Agent& agent = *prepared.agent;
   const std::vector<double> reporting = config.resolved_weights(2);
@@ -311,7 +318,7 @@ CellResult run_drl_cell(const Cell& cell) {
   drl::AgentPolicy policy(agent, config.keep_in_region);
   if (config.weight_conditioned) agent.set_weights(reporting);
   TimedPolicy timed(policy);
-  const std::vector<EpisodeResult> episodes = play_agent(cell, policy, &timed);
+  const std::vector<EpisodeResult> episodes = play_agent(cell, options, policy, &timed);
   CellResult result = played_result(episodes, cell);
   add_latency(result, timed.seconds());
   for (auto& curve : prepared.partial.curves) result.curves.push_back(std::move(curve));
@@ -329,7 +336,7 @@ CellResult run_drl_cell(const Cell& cell) {
       const double tau_1 = k / 10.0;
       if (std::abs(tau_1 - reporting.front()) < 1e-12) continue;
       agent.set_weights(drl::two_objective_weights(tau_1));
-      const std::vector<EpisodeResult> e = play_agent(cell, policy, nullptr);
+      const std::vector<EpisodeResult> e = play_agent(cell, options, policy, nullptr);
       pareto::FrontPoint point = played_result(e, cell).front->points.front();
       point.weight = tau_1;
       result.front->points.push_back(std::move(point));

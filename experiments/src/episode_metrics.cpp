@@ -7,7 +7,6 @@
 #include <fmt/format.h>
 
 #include "ssmc/evaluation_seeds.hpp"
-#include "ssmc/experiments/detail/cell_options.hpp"
 #include "ssmc/feasibility.hpp"
 #include "ssmc/pareto/played_point.hpp"
 #include "ssmc/trajectory_io.hpp"
@@ -55,20 +54,17 @@ CellResult episode_result(const EpisodeResult& episode, const ReferenceRates& re
   return r;
 }
 
-std::vector<std::uint64_t> played_seeds(const Cell& cell) {
-  std::size_t count = 0;
-  read_option(cell, "evaluation_seeds", count);
-  if (count == 0) return {cell.seed};
-  return evaluation_seeds(count, cell.seed);
+std::vector<std::uint64_t> played_seeds(const Cell& cell, std::size_t evaluation_seed_count) {
+  if (evaluation_seed_count == 0) return {cell.seed};
+  return evaluation_seeds(evaluation_seed_count, cell.seed);
 }
 
 CellResult played_result(std::span<const EpisodeResult> episodes, const Cell& cell) {
   if (episodes.empty())
     throw std::invalid_argument(
         fmt::format("{}: solver '{}': no episodes were played", cell.experiment, cell.solver));
-  const std::vector<std::uint64_t> seeds = played_seeds(cell);
   CellResult r =
-      episode_result(episodes.front(), reference_rates(cell.scenario, seeds.front()), cell);
+      episode_result(episodes.front(), reference_rates(cell.scenario, episodes.front().seed), cell);
   if (episodes.size() == 1) return r;
   const double n = static_cast<double>(episodes.size());
   double reward_secrecy = 0.0, reward_energy = 0.0, c5 = 0.0, c6 = 0.0, c7 = 0.0, out = 0.0;
@@ -80,8 +76,7 @@ CellResult played_result(std::span<const EpisodeResult> episodes, const Cell& ce
     c6 += static_cast<double>(e.c6_violations);
     c7 += static_cast<double>(e.c7_violations);
     out += static_cast<double>(e.out_of_region_slots);
-    r.episode_trajectories_csv.push_back(
-        trajectory_csv(e, reference_rates(cell.scenario, seeds.at(k))));
+    r.episode_trajectories_csv.push_back(trajectory_csv(e, reference_rates(cell.scenario, e.seed)));
   }
   pareto::FrontPoint row =
       pareto::played_front_point(episodes, cell.scenario, cell.solver, cell.seed);

@@ -6,9 +6,8 @@
 #include <limits>
 #include <mutex>
 #include <stdexcept>
-#include <type_traits>
-#include <variant>
 
+#include "ssmc/experiments/detail/cell_options.hpp"
 #include "ssmc/experiments/detail/episode_metrics.hpp"
 #include "ssmc/option_reader.hpp"
 #include "ssmc/problem/ssmcmop.hpp"
@@ -74,46 +73,25 @@ void OfflineCellOptions::describe(FieldList& f) {
 }
 
 OfflineCellOptions offline_cell_options(const Cell& cell) {
-  OfflineCellOptions options;
-  FieldList fields;
-  options.describe(fields);
-  read_fields(cell.options, fields, "",
-              fmt::format("{}: solver '{}': option", cell.experiment, cell.solver));
-  return options;
+  return read_cell_options<OfflineCellOptions>(cell);
 }
 
 std::vector<OptionSpec> offline_option_specs() {
-  OfflineCellOptions options;
-  FieldList fields;
-  options.describe(fields);
-  std::vector<OptionSpec> specs;
-  for (const FieldSpec& f : fields.fields()) {
-    const OptionType type = std::visit(
-        [](auto* target) {
-          using T = std::remove_pointer_t<decltype(target)>;
-          if constexpr (std::is_same_v<T, bool>) return OptionType::boolean;
-          if constexpr (std::is_same_v<T, std::string>) return OptionType::text;
-          if constexpr (std::is_same_v<T, std::size_t> || std::is_same_v<T, int>)
-            return OptionType::count;
-          return OptionType::real;
-        },
-        f.target);
-    specs.push_back({f.key, type, f.doc});
-  }
-  for (const FieldSection& s : fields.sections())
-    specs.push_back({s.key, OptionType::table, s.doc});
-  return specs;
+  return option_specs<OfflineCellOptions>();
 }
 
 std::string offline_option_tables() {
-  OfflineCellOptions options;
-  FieldList fields;
-  options.describe(fields);
-  return "Defaults and ranges:\n\n" + fields_markdown(fields, "");
+  return option_table<OfflineCellOptions>();
 }
 
 void check_offline_cell(const Cell& cell) {
-  offline_cell_options(cell);
+  const OfflineCellOptions options = offline_cell_options(cell);
+  try {
+    options.solver.validate();  // the rules between fields (budget >= population)
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(
+        fmt::format("{}: solver '{}': {}", cell.experiment, cell.solver, e.what()));
+  }
 }
 
 CellResult run_offline_cell(const Cell& cell) {

@@ -198,8 +198,8 @@ class GreedyPolicy : public Policy {
   Eigen::Vector3d best_hover_point(const env::SsmcEnv& env, std::size_t u) const {
     const Scenario& s = env.scenario();
     const auto& reg = s.region;
-    const std::size_t nxy = std::max<std::size_t>(options_.grid_points_xy, 2);
-    const std::size_t nz = std::max<std::size_t>(options_.grid_points_z, 1);
+    const std::size_t nxy = options_.grid_points_xy;  // >= 2 (PolicyOptions::describe)
+    const std::size_t nz = options_.grid_points_z;
     Eigen::Vector3d best = env.uav_position()[u];
     double best_score = -1.0;
     for (std::size_t i = 0; i < nxy; ++i)
@@ -281,7 +281,18 @@ std::vector<std::string> policy_names() {
   return {"hover", "greedy", "random"};
 }
 
+void PolicyOptions::describe(FieldList& f) {
+  // Above one half the chance bound would put the power above the median-interference bound.
+  f.positive("violation_probability", violation_probability,
+             "chance level of the C6/C7 bound per vessel and slot", 0.5);
+  f.count("grid_points_xy", grid_points_xy, "greedy search grid per horizontal axis", 2, 1000);
+  f.count("grid_points_z", grid_points_z, "greedy search grid in altitude (1: z_min only)", 1,
+          1000);
+}
+
 std::unique_ptr<Policy> make_policy(std::string_view name, const PolicyOptions& options) {
+  PolicyOptions checked = options;
+  check_ranges(checked, "policy");
   if (name == "hover") return std::make_unique<HoverPolicy>(options);
   if (name == "greedy") return std::make_unique<GreedyPolicy>(options);
   if (name == "random") return std::make_unique<RandomPolicy>();

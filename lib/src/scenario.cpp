@@ -1,5 +1,7 @@
 #include "ssmc/scenario.hpp"
 
+#include "ssmc/option_reader.hpp"
+
 #include "ssmc/hash.hpp"
 
 #include <fmt/format.h>
@@ -1022,6 +1024,25 @@ std::string to_toml(const Scenario& scenario, bool with_comments) {
   emit_array(out, "uav", s.uavs, with_comments);
   emit_array(out, "alice", s.alices, with_comments);
   emit_array(out, "eve", s.eves, with_comments);
+  return out;
+}
+
+std::string scenario_options_markdown(const Scenario& scenario) {
+  Scenario s = scenario;
+  std::string out;
+  for (auto& section : single_sections(s))
+    out += fmt::format("### `[{}]`\n\n{}.\n\n{}\n", section.name, section_doc(section.name),
+                       fields_markdown(section.fields, section.name));
+  const auto array = [&](const std::string& name, auto& entries) {
+    if (entries.empty()) return;
+    FieldList fields = fields_of(entries.front());
+    out += fmt::format("### `[[{}]]`\n\n{}; the defaults of the first entry.\n\n{}\n", name,
+                       section_doc(name), fields_markdown(fields, name));
+  };
+  array("satellite", s.satellites);
+  array("uav", s.uavs);
+  array("alice", s.alices);
+  array("eve", s.eves);
   return out;
 }
 

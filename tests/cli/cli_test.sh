@@ -230,7 +230,9 @@ repo=$(cd "$(dirname "$0")/../.." && pwd)
 bash "$repo/scripts/make-options-doc.sh" "$ssmc" "$work/options.md"; check "options doc exit 0" test $? -eq 0
 check "docs/options.md is up to date (run scripts/make-options-doc.sh)" cmp -s "$work/options.md" "$repo/docs/options.md"
 check "options lists the NSGA-II table" grep -q 'nsga2.*crossover_probability\|`crossover_probability`' "$work/options.md"
-expect_error "options: unknown kind" "cell kind 'learner' is unknown" -- "$ssmc" options learner
+expect_error "options: unknown kind" "ssmc options: 'learner' is unknown; known are scenario, " -- "$ssmc" options learner
+check "options lists the scenario's sections" grep -q 'interference_limit_dbm' "$work/options.md"
+check "options lists the agent's td3 section" grep -q 'td3.policy_delay\|agent.td3' "$work/options.md"
 
 echo "cli: $pass passed, $failures failed"
 [ "$failures" -eq 0 ]

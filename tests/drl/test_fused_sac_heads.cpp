@@ -26,13 +26,13 @@ AgentConfig config_for(const std::string& algorithm, bool fused, bool conditione
   c.warmup_steps = 0;
   c.batch_size = 64;
   c.replay_capacity = 1000;
-  c.window = 3;
-  c.model_dim = 16;
-  c.heads = 4;
+  c.transsac.window = 3;
+  c.transsac.model_dim = 16;
+  c.transsac.heads = 4;
   c.hidden_width = 32;
   c.weight_conditioned = conditioned;
   c.mab = false;
-  c.fused_heads = fused;
+  c.sac.fused_heads = fused;
   return c;
 }
 

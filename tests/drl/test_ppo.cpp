@@ -39,8 +39,8 @@ TEST_CASE("PPO: Gaussian log-density matches the closed form", "[drl][ppo]") {
 
 TEST_CASE("PPO: a checkpoint resumes to the same numbers", "[drl][ppo]") {
   auto config = pendulum_check::config("ppo");
-  config.rollout_steps = 256;  // two updates inside the first three episodes
-  config.ppo_epochs = 2;
+  config.ppo.rollout_steps = 256;  // two updates inside the first three episodes
+  config.ppo.epochs = 2;
   const auto dir = std::filesystem::temp_directory_path() / "ssmc_test_ppo_checkpoint";
   pendulum_check::checkpoint_round_trip(config, dir);
 }

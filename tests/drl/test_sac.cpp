@@ -24,8 +24,8 @@ AgentConfig small_config(const std::string& algorithm) {
   c.batch_size = 16;
   c.warmup_steps = 50;
   c.replay_capacity = 1000;
-  c.model_dim = 16;
-  c.window = 3;
+  c.transsac.model_dim = 16;
+  c.transsac.window = 3;
   return c;
 }
 

@@ -8,7 +8,8 @@ endif()
 if(TARGET ssmc::drl)
   target_sources(ssmc_experiments_tests PRIVATE test_drl_cell.cpp)
   find_package(SQLite3 REQUIRED)
-  target_link_libraries(ssmc_experiments_tests PRIVATE SQLite::SQLite3)
+  # ssmc::drl for the agent's declaration (test_drl_cell.cpp compares the cell's shortcuts to it).
+  target_link_libraries(ssmc_experiments_tests PRIVATE SQLite::SQLite3 ssmc::drl)
 endif()
 # The resume and MPI tests start the ssmc program as a child process.
 add_dependencies(ssmc_experiments_tests ssmc)

@@ -1,10 +1,18 @@
 // The drl cell kind: an agent trained inside a sweep, its learning curves, evaluations, front and
 // played trajectory in the result store, reproducible across worker counts.
+#include <fmt/format.h>
 #include <catch2/catch.hpp>
+
 #include <string>
+#include <type_traits>
+#include <utility>
+#include <variant>
+#include <vector>
 
 #include "helpers.hpp"
+#include "ssmc/drl/agent_config.hpp"
 #include "ssmc/experiments/cell.hpp"
+#include "ssmc/experiments/detail/drl_cell_options.hpp"
 #include "ssmc/experiments/detail/sqlite.hpp"
 #include "ssmc/experiments/result_store.hpp"
 
@@ -39,7 +47,7 @@ agent = { warmup_steps = 200 }
 kind = "drl"
 name = "ppo"
 [solver.options]
-agent = { rollout_steps = 200, ppo_epochs = 2 }
+agent = { ppo = { rollout_steps = 200, epochs = 2 } }
 [[solver]]
 kind = "drl"
 name = "sac"
@@ -112,7 +120,68 @@ TEST_CASE("drl cell options are checked before any cell runs", "[drl_cell]") {
                     Catch::Contains("weight = 1.5") && Catch::Contains("[0, 1]"));
   CHECK_THROWS_WITH(cells_of("name = \"sac\"\n[solver.options]\nepisodes = 0\n"),
                     Catch::Contains("episodes = 0"));
+  CHECK_THROWS_WITH(
+      cells_of(
+          "name = \"sac\"\n[solver.options]\nlearning_rate = 1e-3\nactor_learning_rate = 1e-3\n"),
+      Catch::Contains("option learning_rate and option actor_learning_rate both given"));
+  CHECK_THROWS_WITH(
+      cells_of(
+          "name = \"sac\"\n[solver.options]\nhidden_width = 64\nagent = { hidden_width = 32 }\n"),
+      Catch::Contains("option hidden_width and option agent.hidden_width both given"));
+  CHECK_THROWS_WITH(cells_of("name = \"sac\"\n[solver.options]\nagent = { algorithm = \"td3\" }\n"),
+                    Catch::Contains("option agent.algorithm: set by the cell"));
+  CHECK_THROWS_WITH(cells_of("name = \"td3\"\n[solver.options]\nagent = { policy_delay = 3 }\n"),
+                    Catch::Contains("agent.policy_delay: renamed agent.td3.policy_delay"));
+  CHECK_THROWS_WITH(
+      cells_of("name = \"td3\"\n[solver.options]\nagent = { td3 = { policy_delay = 0 } }\n"),
+      Catch::Contains("solver 'td3': option: agent.td3.policy_delay = 0: must be >= 1"));
+  CHECK_THROWS_WITH(cells_of("name = \"sac\"\n[solver.options]\nhidden_width = 0\n"),
+                    Catch::Contains("option: hidden_width = 0: must lie in [1, 4096]"));
   CHECK(cells_of("name = \"sac\"\n").size() == 1);
+  CHECK(cells_of("name = \"td3\"\n[solver.options]\nagent = { td3 = { policy_delay = 3 } }\n")
+            .size() == 1);
+}
+
+// The cell's shortcuts are declared beside the agent (so that ssmc, built without it, checks
+// them); their defaults and ranges must be the agent's.
+TEST_CASE("the drl cell's shortcuts have the agent's defaults and ranges", "[drl_cell]") {
+  ssmc::drl::AgentConfig agent;
+  ssmc::FieldList agent_fields;
+  agent.describe(agent_fields);
+  detail::DrlCellOptions cell;
+  ssmc::FieldList cell_fields;
+  cell.describe(cell_fields);
+  const auto value = [](const ssmc::FieldSpec& f) {
+    return std::visit(
+        [](auto* target) -> std::string {
+          using T = std::remove_pointer_t<decltype(target)>;
+          if constexpr (std::is_same_v<T, std::vector<double>>)
+            return "list";
+          else if constexpr (std::is_same_v<T, std::string>)
+            return *target;
+          else
+            return fmt::format("{}", *target);
+        },
+        f.target);
+  };
+  for (const auto& [shortcut, field] :
+       {std::pair{"learning_rate", "actor_learning_rate"},
+        std::pair{"actor_learning_rate", "actor_learning_rate"},
+        std::pair{"critic_learning_rate", "critic_learning_rate"},
+        std::pair{"hidden_width", "hidden_width"}, std::pair{"soft_update", "soft_update"},
+        std::pair{"weight_conditioned", "weight_conditioned"}}) {
+    INFO(shortcut);
+    const ssmc::FieldSpec* a = agent_fields.field(field);
+    const ssmc::FieldSpec* c = cell_fields.field(shortcut);
+    REQUIRE(a);
+    REQUIRE(c);
+    CHECK(value(*c) == value(*a));
+    CHECK(c->min == a->min);
+    CHECK(c->max == a->max);
+    CHECK(c->min_exclusive == a->min_exclusive);
+  }
+  // weight = tau_1 of equal weights, the agent's default (empty weights: 1/m each).
+  CHECK(agent.resolved_weights(2) == std::vector<double>{cell.weight, 1.0 - cell.weight});
 }
 
 TEST_CASE("agent tables of the budget and of a solver merge key by key", "[drl_cell]") {

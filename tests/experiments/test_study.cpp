@@ -30,7 +30,7 @@ kind = "policy"
 name = "greedy"
 label = "greedy-p"
 [solver.options]
-power_levels = 5
+grid_points_z = 2
 [solver.grid]
 violation_probability = [0.05, 0.2]
 [quick]
@@ -74,7 +74,7 @@ TEST_CASE("grid expansion: cartesian products, first axis slowest, seeds innermo
 
   // Options: budget for the kinds that read it, the solver's own, then its grid point.
   CHECK(cells[0].options.dump() == R"({"grid_points_xy":9})");
-  CHECK(cells[3].options.at("power_levels") == 5);
+  CHECK(cells[3].options.at("grid_points_z") == 2);
   CHECK(cells[3].options.at("violation_probability") == 0.05);
   CHECK(cells[3].options.at("grid_points_xy") == 9);
 }

@@ -19,15 +19,18 @@
 #include <vector>
 
 #include "ssmc/env/ssmc_env.hpp"
+#include "ssmc/parameter_table.hpp"
 #include "ssmc/scenario.hpp"
 
 namespace ssmc {
 
+// The scripted policies' options, declared once (describe) for the policy cell kind, its docs and
+// the one option reader (option_reader.hpp).
 struct PolicyOptions {
   double violation_probability = 0.05;  // of C6/C7 per vessel and slot at the chosen power
   std::size_t grid_points_xy = 17;      // greedy search grid per horizontal axis
   std::size_t grid_points_z = 3;
-  std::size_t power_levels = 9;  // greedy: candidate powers in [P_min, bound]
+  void describe(FieldList& fields);
 };
 
 // Mean and standard deviation (dB) of 10 log10(ς²) + δ_UV, the deviation of the realised U2V gain
@@ -48,7 +51,8 @@ class Policy {
   virtual std::vector<double> act(const env::SsmcEnv& env) = 0;
 };
 
-// Throws std::invalid_argument naming the known policies for an unknown name.
+// Throws std::invalid_argument naming the known policies for an unknown name, and ScenarioError
+// naming the option and its rule for an option out of its range.
 std::unique_ptr<Policy> make_policy(std::string_view name, const PolicyOptions& options = {});
 std::vector<std::string> policy_names();
 

@@ -210,6 +210,9 @@ Scenario parse_scenario(const std::string& toml_text, const std::string& source_
 void apply_toml(Scenario& scenario, const std::string& toml_text, const std::string& source_name);
 // Commented TOML of every field (the output of `ssmc scenario defaults`).
 std::string to_toml(const Scenario& scenario, bool with_comments = true);
+// Every section's fields with the scenario's values as defaults, their ranges and docs, as
+// Markdown tables (`ssmc options scenario`, docs/options.md).
+std::string scenario_options_markdown(const Scenario& scenario);
 // Hash of the canonical TOML (16 hex digits): identifies a scenario in result stores.
 std::string scenario_hash(const Scenario& scenario);
 

@@ -181,7 +181,10 @@ void add_cli(CLI::App& app) {
                         "goes to DIR/best (default 20, 0: off)");
   train_cmd->add_option("--checkpoint-every", args->checkpoint_every,
                         "steps between checkpoints (default 10000)");
-  train_cmd->add_option("--set", args->overrides, "agent parameter key=value (repeatable)");
+  train_cmd->add_option("--set", args->overrides,
+                        "agent parameter key=value (repeatable), an algorithm's own in its "
+                        "section: --set td3.policy_delay=3; every key, default and range: ssmc "
+                        "options drl");
   train_cmd->add_flag("--no-progress", args->no_progress, "no progress bar");
   train_cmd->callback([args] { run_train(*args); });
 

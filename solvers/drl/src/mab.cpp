@@ -25,7 +25,7 @@ MabWeightScheme::MabWeightScheme(std::vector<std::vector<double>> arms, double e
   if (reference_.size() != arms_.front().size())
     throw std::invalid_argument(fmt::format("MAB reference weights have {} entries, arms have {}",
                                             reference_.size(), arms_.front().size()));
-  check_weights(reference_, "mab_reference_weights");
+  check_weights(reference_, "bandit.reference_weights");
   estimates_.assign(arms_.size(), 0.0);
   counts_.assign(arms_.size(), 0);
 }

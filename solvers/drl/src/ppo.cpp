@@ -38,14 +38,14 @@ class PpoAgent final : public Agent {
         reward_size_(reward_size),
         weights_(config.resolved_weights(reward_size)),
         normaliser_(observation_size, config.normalise_observations),
-        rollout_(static_cast<std::size_t>(config.rollout_steps), observation_size, action_size,
+        rollout_(static_cast<std::size_t>(config.ppo.rollout_steps), observation_size, action_size,
                  reward_size),
         action_rng_(static_cast<std::uint64_t>(config.seed), "ppo_action"),
         minibatch_rng_(static_cast<std::uint64_t>(config.seed), "ppo_minibatch") {
-    if (config.minibatch_size > config.rollout_steps)
+    if (config.ppo.minibatch_size > config.ppo.rollout_steps)
       throw std::invalid_argument(
           fmt::format("ppo: minibatch_size = {} must not exceed rollout_steps = {}",
-                      config.minibatch_size, config.rollout_steps));
+                      config.ppo.minibatch_size, config.ppo.rollout_steps));
     torch::manual_seed(derive_seed(static_cast<std::uint64_t>(config.seed), "ppo_init"));
     const auto obs = static_cast<std::int64_t>(observation_size);
     const auto act = static_cast<std::int64_t>(action_size);
@@ -157,7 +157,7 @@ class PpoAgent final : public Agent {
     m.fixed("reward_size", reward_size_);
     m.fixed("hidden_width", config_.hidden_width);
     m.fixed("hidden_depth", config_.hidden_depth);
-    m.fixed("rollout_steps", config_.rollout_steps);
+    m.fixed("rollout_steps", config_.ppo.rollout_steps);
     m.value("weights", weights_);
     m.value("gradient_steps", gradient_steps_);
     m.module("policy", *policy_);
@@ -189,9 +189,9 @@ class PpoAgent final : public Agent {
       old_log_prob = gaussian_log_prob(actions, policy_->forward(observations), log_std_);
       const auto values = to_doubles(value_->forward({observations}));
       const auto next_values = to_doubles(value_->forward({rollout_.next_observations()}));
-      const auto gae = generalised_advantages(rollout_.rewards(), values, next_values,
-                                              rollout_.terminated(), rollout_.episode_end(),
-                                              reward_size_, config_.discount, config_.gae_lambda);
+      const auto gae = generalised_advantages(
+          rollout_.rewards(), values, next_values, rollout_.terminated(), rollout_.episode_end(),
+          reward_size_, config_.discount, config_.ppo.gae_lambda);
       const auto m = static_cast<std::int64_t>(reward_size_);
       const auto vector_advantage =
           torch::tensor(gae.advantages, torch::kFloat64).reshape({steps, m}).to(torch::kFloat32);
@@ -199,10 +199,10 @@ class PpoAgent final : public Agent {
       advantages = scalarise(vector_advantage, weights_tensor_);
       advantages = (advantages - advantages.mean()) / (advantages.std() + 1e-8);
     }
-    const auto batch = config_.minibatch_size;
+    const auto batch = config_.ppo.minibatch_size;
     double policy_sum = 0.0, value_sum = 0.0, entropy_sum = 0.0;
     std::vector<std::int64_t> order(static_cast<std::size_t>(steps));
-    for (std::int64_t epoch = 0; epoch < config_.ppo_epochs; ++epoch) {
+    for (std::int64_t epoch = 0; epoch < config_.ppo.epochs; ++epoch) {
       for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::int64_t>(i);
       for (std::size_t i = order.size(); i > 1; --i)  // Fisher-Yates with the seeded stream
         std::swap(order[i - 1], order[minibatch_rng_.below(i)]);
@@ -215,21 +215,21 @@ class PpoAgent final : public Agent {
             gaussian_log_prob(actions.index_select(0, index), policy_->forward(obs), log_std_);
         const auto policy_loss =
             ppo_clipped_loss(log_prob, old_log_prob.index_select(0, index),
-                             advantages.index_select(0, index), config_.ppo_clip);
+                             advantages.index_select(0, index), config_.ppo.clip);
         const auto value_loss =
             (value_->forward({obs}) - returns.index_select(0, index)).pow(2).sum(-1).mean();
         // Entropy of a diagonal Gaussian: sum_i (log_std_i + 0.5 log(2 pi e)).
         const auto entropy =
             (log_std_ + 0.5 * std::log(2.0 * std::numbers::pi * std::numbers::e)).sum();
-        const auto loss = policy_loss + config_.value_coefficient * value_loss -
-                          config_.entropy_coefficient * entropy;
+        const auto loss = policy_loss + config_.ppo.value_coefficient * value_loss -
+                          config_.ppo.entropy_coefficient * entropy;
         optimizer_->zero_grad();
         loss.backward();
-        if (config_.max_grad_norm > 0.0) {
+        if (config_.ppo.max_grad_norm > 0.0) {
           std::vector<torch::Tensor> parameters = policy_->parameters();
           parameters.push_back(log_std_);
           for (const auto& p : value_->parameters()) parameters.push_back(p);
-          torch::nn::utils::clip_grad_norm_(parameters, config_.max_grad_norm);
+          torch::nn::utils::clip_grad_norm_(parameters, config_.ppo.max_grad_norm);
         }
         optimizer_->step();
         policy_sum += policy_loss.item<double>();

@@ -53,12 +53,15 @@ SacAgent::SacAgent(const AgentConfig& config, std::size_t observation_size, std:
   const auto m = static_cast<std::int64_t>(reward_size);
   const auto hidden = hidden_sizes(config_.hidden_width, config_.hidden_depth);
   if (transformer_) {
-    const TransformerEncoderOptions options{obs + act,      config_.model_dim,
-                                            config_.heads,  config_.ff_expansion,
-                                            config_.window, config_.positional_base};
+    const TransformerEncoderOptions options{obs + act,
+                                            config_.transsac.model_dim,
+                                            config_.transsac.heads,
+                                            config_.transsac.ff_expansion,
+                                            config_.transsac.window,
+                                            config_.transsac.positional_base};
     encoder_ = register_encoder_pair(options);
   }
-  feature_size_ = transformer_ ? config_.model_dim : obs;
+  feature_size_ = transformer_ ? config_.transsac.model_dim : obs;
   condition_size_ = config_.weight_conditioned ? m : 0;
   const std::int64_t x = feature_size_ + condition_size_;
   actor_ = Mlp(MlpOptions{x, hidden, 2 * act});
@@ -66,8 +69,8 @@ SacAgent::SacAgent(const AgentConfig& config, std::size_t observation_size, std:
   value_ = VectorCritic(x, hidden, m);
   value_target_ = VectorCritic(x, hidden, m);
   hard_update(*value_target_, *value_);
-  log_alpha_ = std::log(config_.alpha);
-  target_entropy_ = config_.target_entropy_per_action * double(action_size);
+  log_alpha_ = std::log(config_.sac.alpha);
+  target_entropy_ = config_.sac.target_entropy_per_action * double(action_size);
 
   std::vector<std::vector<torch::Tensor>> critics{value_->parameters()},
       targets{value_target_->parameters()};
@@ -90,8 +93,8 @@ SacAgent::SacAgent(const AgentConfig& config, std::size_t observation_size, std:
   // The MAB scheme chooses between weight vectors, so it needs several objectives; with one
   // objective (Pendulum) and with weight-conditioned training it is off.
   if (transformer_ && config_.uses_mab(reward_size))
-    mab_ = MabWeightScheme::for_two_objectives(config_.mab_arms, config_.mab_epsilon,
-                                               config_.mab_reference_weights);
+    mab_ = MabWeightScheme::for_two_objectives(config_.bandit.arms, config_.bandit.epsilon,
+                                               config_.bandit.reference_weights);
   previous_action_.assign(action_size, 0.0);
 }
 
@@ -156,7 +159,7 @@ std::vector<double> SacAgent::act(std::span<const double> observation, bool expl
     std::vector<double> token(observation.begin(), observation.end());
     token.insert(token.end(), previous_action_.begin(), previous_action_.end());
     window_.push_back(std::move(token));
-    if (window_.size() > static_cast<std::size_t>(config_.window)) window_.pop_front();
+    if (window_.size() > static_cast<std::size_t>(config_.transsac.window)) window_.pop_front();
   }
   if (explore && env_steps_ < static_cast<std::uint64_t>(config_.warmup_steps)) {
     for (double& a : action) a = rng_.uniform(-1.0, 1.0);
@@ -186,7 +189,7 @@ std::vector<double> SacAgent::act(std::span<const double> observation, bool expl
 
 torch::Tensor SacAgent::act_features(const torch::Tensor& observation) {
   if (!transformer_) return normaliser_.normalise(observation);
-  const auto k = config_.window;
+  const auto k = config_.transsac.window;
   const auto width = static_cast<std::int64_t>(observation_size_ + action_size_);
   torch::Tensor tokens = torch::zeros({1, k, width});
   torch::Tensor padding = torch::ones({1, k}, torch::kBool);
@@ -216,7 +219,7 @@ void SacAgent::gather_windows(const std::vector<std::size_t>& slots, torch::Tens
   // K + 1 positions: the window of s_t at positions 0..K-1 (s_t last) and the token of s_{t+1}
   // at position K, so the window of s_{t+1} is positions 1..K. Token j = (s_j, a_{j-1}), with
   // a zero previous action at episode start; positions before the episode start are padded.
-  const auto k = static_cast<std::size_t>(config_.window);
+  const auto k = static_cast<std::size_t>(config_.transsac.window);
   const std::size_t o = observation_size_, a = action_size_, width = o + a;
   const auto b = static_cast<std::int64_t>(slots.size());
   tokens = torch::zeros({b, std::int64_t(k + 1), std::int64_t(width)});
@@ -303,11 +306,11 @@ std::array<double, 5> SacAgent::gradient_step() {
       buffer_.sample_slots(std::size_t(config_.batch_size), rng_);
   const ReplayBatch batch = buffer_.gather(slots);
   const double alpha = std::exp(log_alpha_);
-  const HeadLosses losses =
-      config_.fused_heads ? fused_step(slots, batch, alpha) : autograd_step(slots, batch, alpha);
+  const HeadLosses losses = config_.sac.fused_heads ? fused_step(slots, batch, alpha)
+                                                    : autograd_step(slots, batch, alpha);
 
   double alpha_loss_value = 0.0;
-  if (config_.alpha_auto) {
+  if (config_.sac.alpha_auto) {
     // Loss -log(alpha) (mean log pi + target entropy); its gradient needs no autograd.
     const double entropy_gap = losses.log_prob_mean + target_entropy_;
     alpha_loss_value = -log_alpha_ * entropy_gap;
@@ -337,7 +340,7 @@ SacAgent::HeadLosses SacAgent::autograd_step(const std::vector<std::size_t>& slo
   if (transformer_) {
     torch::Tensor tokens, padding;
     gather_windows(slots, tokens, padding);
-    const auto k = config_.window;
+    const auto k = config_.transsac.window;
     x = features(tokens.narrow(1, 0, k), padding.narrow(1, 0, k), false);
     torch::NoGradGuard no_grad;
     x_next = features(tokens.narrow(1, 1, k), padding.narrow(1, 1, k), true);
@@ -390,7 +393,7 @@ SacAgent::HeadLosses SacAgent::fused_step(const std::vector<std::size_t>& slots,
   if (transformer_) {
     torch::Tensor tokens, pad;
     gather_windows(slots, tokens, pad);
-    const auto k = config_.window, obs = static_cast<std::int64_t>(observation_size_);
+    const auto k = config_.transsac.window, obs = static_cast<std::int64_t>(observation_size_);
     const torch::Tensor normalised =
         torch::cat({normaliser_.normalise(tokens.narrow(-1, 0, obs)),
                     tokens.narrow(-1, obs, static_cast<std::int64_t>(action_size_))},

@@ -43,11 +43,11 @@ torch::Tensor row_tensor(const std::vector<float>& values) {
 struct Variant {
   std::string name;     // algorithm(), the random streams' prefix, messages
   std::size_t critics;  // 2: clipped double-Q (twin_min_target); 1: the plain Bellman target
-  // TD3's delayed policy updates (config.policy_delay) and target policy smoothing
-  // (config.target_noise, target_noise_clip); DDPG updates the actor at every critic update.
+  // TD3's delayed policy updates (config.td3.policy_delay) and target policy smoothing
+  // (config.td3.target_noise, target_noise_clip); DDPG updates the actor at every critic update.
   bool delayed_and_smoothed;
-  // Exploration: Ornstein-Uhlenbeck (config.ou_theta, ou_sigma; reset per training episode) or
-  // memoryless Gaussian noise of std config.exploration_noise.
+  // Exploration: Ornstein-Uhlenbeck (config.ddpg.ou_theta, ou_sigma; reset per training episode) or
+  // memoryless Gaussian noise of std config.td3.exploration_noise.
   bool ornstein_uhlenbeck;
 };
 
@@ -70,7 +70,7 @@ class DeterministicActorCritic final : public Agent {
         replay_rng_(seed(), variant_.name + "_replay"),
         action_rng_(seed(), variant_.name + "_action") {
     if (variant_.ornstein_uhlenbeck)
-      ou_noise_.emplace(action_size, OuNoiseOptions{config.ou_theta, config.ou_sigma});
+      ou_noise_.emplace(action_size, OuNoiseOptions{config.ddpg.ou_theta, config.ddpg.ou_sigma});
     if (variant_.delayed_and_smoothed)
       target_noise_rng_.emplace(seed(), variant_.name + "_target_noise");
     torch::manual_seed(derive_seed(seed(), variant_.name + "_init"));
@@ -133,7 +133,7 @@ class DeterministicActorCritic final : public Agent {
       if (ou)
         noise = (*ou)[i];
       else if (explore)
-        noise = config_.exploration_noise * action_rng_.normal();
+        noise = config_.td3.exploration_noise * action_rng_.normal();
       const double a = mean_a[0][static_cast<std::int64_t>(i)] + noise;
       action[i] = std::clamp(a, -1.0, 1.0);
     }
@@ -239,8 +239,8 @@ class DeterministicActorCritic final : public Agent {
       for (float& v : z) v = static_cast<float>(target_noise_rng_->normal());
       const auto normal = torch::tensor(z, torch::kFloat32)
                               .reshape({batch_size, static_cast<std::int64_t>(action_size_)});
-      next_action = smoothed_target_action(next_action, normal, config_.target_noise,
-                                           config_.target_noise_clip);
+      next_action = smoothed_target_action(next_action, normal, config_.td3.target_noise,
+                                           config_.td3.target_noise_clip);
     }
     const torch::Tensor next_q =
         variant_.critics == 1
@@ -272,7 +272,7 @@ class DeterministicActorCritic final : public Agent {
     // Delayed policy updates (Fujimoto et al. 2018, Section 5.2): actor and targets every
     // policy_delay critic updates; the actor maximises the first critic.
     const auto delay =
-        variant_.delayed_and_smoothed ? static_cast<std::uint64_t>(config_.policy_delay) : 1u;
+        variant_.delayed_and_smoothed ? static_cast<std::uint64_t>(config_.td3.policy_delay) : 1u;
     if (gradient_steps_ % delay != 0) return {critic_loss.item<double>(), last_actor_loss_};
     const auto action = torch::tanh(actor_->forward(observation));
     const auto actor_loss =

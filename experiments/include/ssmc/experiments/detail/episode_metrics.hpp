@@ -25,8 +25,8 @@ CellResult episode_result(const EpisodeResult& episode, const ReferenceRates& re
 // The episodes a cell plays: one on its own seed, or, with the option evaluation_seeds = n > 0, n
 // episodes on the fixed seeds derive_seed(seed, "evaluation", k) (ssmc/evaluation_seeds.hpp) —
 // `ssmc evaluate` is such a cell with seed kEvaluationSeedBase, so it plays the trainer's
-// evaluation seeds. Throws std::invalid_argument for an option of the wrong type.
-std::vector<std::uint64_t> played_seeds(const Cell& cell);
+// evaluation seeds.
+std::vector<std::uint64_t> played_seeds(const Cell& cell, std::size_t evaluation_seed_count);
 
 // episode_result of the first episode, with the front row and the metrics f1_secrecy_bps_hz,
 // f2_energy_j, reward_*_sum, scalarised_return (means), slots, c5/c6/c7_violations,

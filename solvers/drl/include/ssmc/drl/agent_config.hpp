@@ -1,6 +1,7 @@
 #pragma once
-// Hyper-parameters of every deep-RL agent, one struct for all algorithms so the CLI, the
-// checkpoint manifest and the docs read the same list. Defaults are the paper's (Section V-A and
+// Hyper-parameters of a deep-RL agent: the fields every algorithm reads, then one section per
+// algorithm (algorithm_options.hpp), declared once so that the CLI, the checkpoint manifest and the
+// docs read the same list. Defaults are the paper's (Section V-A and
 // its hyper-parameter study: 2 hidden layers of 128 ReLU units, Adam, batch 128, LR 0.003,
 // gamma 0.9, kappa 0.005, 8 heads, expansion 8, epsilon 0.1, varpi 10000) and, for the comparison
 // algorithms, Table III's (OU noise 0.15/0.2, TD3 delay 2 and target noise 0.2 clipped at 0.5, PPO
@@ -8,10 +9,12 @@
 // source of their default beside them.
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "ssmc/drl/algorithm_options.hpp"
 #include "ssmc/parameter_table.hpp"
 #include "ssmc/scenario.hpp"
 
@@ -44,16 +47,6 @@ struct AgentConfig {
   std::int64_t update_every = 1;     // environment steps between update rounds
   std::int64_t gradient_steps = 1;   // gradient steps per round (update-to-data ratio 1)
 
-  // SAC entropy temperature: automatic tuning to a target entropy of -|A| (Haarnoja et al. 2018b).
-  double alpha = 0.2;  // initial (or fixed, when alpha_auto is false) temperature
-  bool alpha_auto = true;
-  // SAC and TransSAC: the forward and backward passes of the heads (actor, Q's, V) and of
-  // TransSAC's encoder by hand over BLAS (fused_sac_heads.hpp, fused_encoder.hpp) rather than by
-  // LibTorch autograd; the same update to float rounding, faster at these sizes (docs/drl.md).
-  // LibTorch still holds the parameters, runs Adam and the soft updates, and saves checkpoints.
-  bool fused_heads = true;
-  double target_entropy_per_action = -1.0;
-
   // Objective weights tau (Eq. 19). Empty means equal weights 1/m.
   std::vector<double> weights;
   // Weight-conditioned option: tau is an input of actor and critics, drawn per episode (and per
@@ -74,39 +67,20 @@ struct AgentConfig {
   // and the MAB keep the MDP's reward. Off: it did not measurably help SAC (docs/drl.md).
   bool energy_shaping = false;
 
-  // MAB weight scheme (Algorithm 3, docs/model.md), used by TransSAC when `mab` is true.
+  // TransSAC chooses its weights with the MAB weight scheme (Algorithm 3, docs/model.md) when
+  // true; its parameters are the `bandit` section. A top-level switch, as studies turn it off
+  // for the fixed-weight ablation (comparison.toml).
   bool mab = true;
-  std::vector<double> mab_arms = {0.1, 0.2, 0.3, 0.4, 0.5,
-                                  0.6, 0.7, 0.8, 0.9};  // tau_1 of each arm
-  double mab_epsilon = 0.1;
-  // The arm utility does not depend on the arm's own weight: the episode's mean reward scalarised
-  // with these fixed reference weights (docs/model.md).
-  std::vector<double> mab_reference_weights = {0.5, 0.5};
 
-  // TransSAC encoder (Eqs. 25-28). d_model and window chosen by measurement, see docs/drl.md.
-  std::int64_t model_dim = 32;
-  std::int64_t window = 4;
-  std::int64_t heads = 8;
-  std::int64_t ff_expansion = 8;
-  double positional_base = 10000.0;  // varpi
-
-  // DDPG (Table III): Ornstein-Uhlenbeck exploration noise.
-  double ou_theta = 0.15;
-  double ou_sigma = 0.2;
-  // TD3 (Table III, Fujimoto et al. 2018).
-  std::int64_t policy_delay = 2;
-  double target_noise = 0.2;
-  double target_noise_clip = 0.5;
-  double exploration_noise = 0.1;  // Gaussian action noise std (Fujimoto et al. 2018)
-  // PPO (Table III; rollout and epochs from Schulman et al. 2017's MuJoCo settings).
-  double ppo_clip = 0.2;
-  double gae_lambda = 0.9;
-  double entropy_coefficient = 0.01;
-  double value_coefficient = 0.5;
-  double max_grad_norm = 0.5;
-  std::int64_t rollout_steps = 2048;
-  std::int64_t ppo_epochs = 10;
-  std::int64_t minibatch_size = 64;
+  // Each algorithm's own parameters, one section each (agent.td3.policy_delay, --set
+  // ppo.clip=0.1), as pagmo's algorithms take their own typed parameters: a field of one
+  // algorithm cannot be mistaken for another's, and the docs list them by algorithm.
+  SacOptions sac;
+  MabOptions bandit;
+  TransSacOptions transsac;
+  DdpgOptions ddpg;
+  Td3Options td3;
+  PpoOptions ppo;
 
   void describe(FieldList& fields);
   // Throws std::invalid_argument naming the field, the value and the rule.
@@ -127,10 +101,17 @@ struct AgentConfig {
 void set_parameter(AgentConfig& config, const std::string& key, const std::string& value);
 // A "key=value" override (the CLI's --set): "--set: agent.batch_size = 0: must be >= 1".
 void apply_override(AgentConfig& config, const std::string& assignment);
+// The section key a format-1 (flat) field now has ("policy_delay" -> "td3.policy_delay"); empty
+// for a key that was not renamed.
+std::string legacy_agent_key(std::string_view key);
 
-// Every field by its key, and back (checkpoints and trainer.json record the configuration so
-// `ssmc evaluate` can rebuild the agent), through the same reader: unknown keys, wrong types and
-// values out of range throw.
+// Every field by its key, sections as nested objects, and back (checkpoints and trainer.json
+// record the configuration so `ssmc evaluate` can rebuild the agent), through the same reader:
+// unknown keys, wrong types and values out of range throw. The JSON carries "format":
+// kAgentConfigFormat. Format 1 (no "format" key: every field at the top level, before the
+// per-algorithm sections) still loads, its keys renamed as legacy_agent_key says; a later format
+// is refused naming it.
+inline constexpr int kAgentConfigFormat = 2;
 nlohmann::json config_to_json(const AgentConfig& config);
 AgentConfig config_from_json(const nlohmann::json& json);
 

@@ -12,9 +12,10 @@
 // The same class is TransSAC (transsac.hpp) when built with the transformer encoder: observations
 // then reach the heads through the encoding of the latest K (state, previous action) tokens.
 //
-// The gradient step runs either on LibTorch autograd or, by default (config.fused_heads), with the
-// heads' and the encoder's forward and backward passes written out over BLAS (fused_sac_heads.hpp,
-// fused_encoder.hpp): the same update to float rounding, about twice as fast (docs/drl.md).
+// The gradient step runs either on LibTorch autograd or, by default (config.sac.fused_heads), with
+// the heads' and the encoder's forward and backward passes written out over BLAS
+// (fused_sac_heads.hpp, fused_encoder.hpp): the same update to float rounding, about twice as fast
+// (docs/drl.md).
 //
 // Weight-conditioned option: tau is appended to the inputs of actor, Q's and V. Training episodes
 // draw tau uniformly on the simplex, and every sampled transition of an update gets its own fresh
@@ -81,7 +82,7 @@ class SacAgent final : public Agent {
     double critic, actor, log_prob_mean, q_min_mean;
   };
   // The actor's and the critics' step on one batch: by LibTorch autograd, or with the heads and
-  // the encoder by hand (FusedSacHeads, FusedEncoder; config.fused_heads).
+  // the encoder by hand (FusedSacHeads, FusedEncoder; config.sac.fused_heads).
   HeadLosses autograd_step(const std::vector<std::size_t>& slots, const ReplayBatch& batch,
                            double alpha);
   HeadLosses fused_step(const std::vector<std::size_t>& slots, const ReplayBatch& batch,
