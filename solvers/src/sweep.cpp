@@ -113,15 +113,35 @@ std::vector<double> objective_scales(const problem::Problem& problem, std::span<
   return scales;
 }
 
-SolverResult weighted_sum_sweep(const problem::Problem& problem, const LocalSolver& solver,
-                                const SolverOptions& options) {
+namespace {
+
+// What both gradient sweeps start from: the checked options, the start point, the objective
+// scales measured there, and the clock.
+struct SweepStart {
+  std::chrono::steady_clock::time_point start;
+  SolverResult result;
+  std::vector<double> x;
+  std::vector<double> scales;
+};
+
+SweepStart begin_sweep(const problem::Problem& problem, const SolverOptions& options) {
   options.validate();
   check_objective_count(problem);
-  const auto start = std::chrono::steady_clock::now();
-  SolverResult result;
-  result.problem = problem.name();
-  std::vector<double> x = start_point(problem, options);
-  const std::vector<double> scales = objective_scales(problem, x, options);
+  SweepStart begun{std::chrono::steady_clock::now(), {}, start_point(problem, options), {}};
+  begun.result.problem = problem.name();
+  begun.scales = objective_scales(problem, begun.x, options);
+  return begun;
+}
+
+}  // namespace
+
+SolverResult weighted_sum_sweep(const problem::Problem& problem, const LocalSolver& solver,
+                                const SolverOptions& options) {
+  SweepStart begun = begin_sweep(problem, options);
+  SolverResult& result = begun.result;
+  std::vector<double>& x = begun.x;
+  const std::vector<double>& scales = begun.scales;
+  const auto start = begun.start;
 
   Multipliers duals;
   if (problem.objective_count() == 1) {
@@ -151,11 +171,11 @@ SolverResult epsilon_constraint_sweep(const problem::Problem& problem, const Loc
   options.validate();
   check_objective_count(problem);
   if (problem.objective_count() == 1) return weighted_sum_sweep(problem, solver, options);
-  const auto start = std::chrono::steady_clock::now();
-  SolverResult result;
-  result.problem = problem.name();
-  std::vector<double> x = start_point(problem, options);
-  const std::vector<double> scales = objective_scales(problem, x, options);
+  SweepStart begun = begin_sweep(problem, options);
+  SolverResult& result = begun.result;
+  std::vector<double>& x = begun.x;
+  const std::vector<double>& scales = begun.scales;
+  const auto start = begun.start;
 
   Multipliers duals;
   constexpr double kNan = std::numeric_limits<double>::quiet_NaN();

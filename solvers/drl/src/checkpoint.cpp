@@ -149,6 +149,21 @@ void publish_directory(const fs::path& staged, const fs::path& dir) {
   sync_directory(parent);
 }
 
+void save_members(const fs::path& dir, const std::string& algorithm,
+                  const std::function<void(CheckpointMembers&)>& members) {
+  CheckpointWriter writer(dir, algorithm);
+  CheckpointMembers m(writer);
+  members(m);
+  writer.commit();
+}
+
+void load_members(const fs::path& dir, const std::string& algorithm,
+                  const std::function<void(CheckpointMembers&)>& members) {
+  CheckpointReader reader(dir, algorithm);
+  CheckpointMembers m(reader);
+  members(m);
+}
+
 nlohmann::json read_checkpoint_manifest(const fs::path& dir) {
   const fs::path path = dir / "manifest.json";
   if (!fs::exists(path))

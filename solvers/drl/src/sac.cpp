@@ -268,11 +268,7 @@ void SacAgent::end_episode(std::span<const double> episode_reward_sum) {
 }
 
 void SacAgent::set_weights(std::span<const double> weights) {
-  if (weights.size() != reward_size_)
-    throw std::invalid_argument(
-        fmt::format("{}: {} weights for {} objectives", algorithm(), weights.size(), reward_size_));
-  check_weights(weights, "weights");
-  weights_.assign(weights.begin(), weights.end());
+  weights_ = agent_weights(weights, reward_size_, algorithm());
 }
 
 double SacAgent::alpha() const {
@@ -481,17 +477,13 @@ void SacAgent::members(CheckpointMembers& m) {
 }
 
 void SacAgent::save(const std::filesystem::path& dir) const {
-  CheckpointWriter writer(dir, algorithm());
-  CheckpointMembers m(writer);
-  const_cast<SacAgent&>(*this).members(m);  // a writer only reads the members
-  writer.commit();
+  // A writer only reads the members.
+  save_members(dir, algorithm(),
+               [this](CheckpointMembers& m) { const_cast<SacAgent&>(*this).members(m); });
 }
 
 void SacAgent::load(const std::filesystem::path& dir) {
-  ++loads_;  // the Eigen copy of the actor is stale from here, also if the load fails midway
-  CheckpointReader reader(dir, algorithm());
-  CheckpointMembers m(reader);
-  members(m);
+  load_members(dir, algorithm(), [this](CheckpointMembers& m) { members(m); });
 }
 
 std::unique_ptr<Agent> make_sac(const AgentConfig& config, std::size_t observation_size,

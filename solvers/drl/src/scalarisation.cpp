@@ -35,6 +35,15 @@ torch::Tensor scalarise(const torch::Tensor& values, const torch::Tensor& weight
   return (values * weights).sum(-1, /*keepdim=*/true);
 }
 
+std::vector<double> agent_weights(std::span<const double> weights, std::size_t reward_size,
+                                  const std::string& agent) {
+  if (weights.size() != reward_size)
+    throw std::invalid_argument(
+        fmt::format("{}: {} weights for {} objectives", agent, weights.size(), reward_size));
+  check_weights(weights, "weights");
+  return {weights.begin(), weights.end()};
+}
+
 std::vector<double> two_objective_weights(double tau_1) {
   if (!(tau_1 >= 0.0 && tau_1 <= 1.0))
     throw std::invalid_argument(fmt::format("tau_1 = {}: must lie in [0, 1]", tau_1));

@@ -159,25 +159,19 @@ class DeterministicActorCritic final : public Agent {
   std::vector<double> weights() const override { return weights_; }
 
   void set_weights(std::span<const double> weights) override {
-    if (weights.size() != reward_size_)
-      throw std::invalid_argument(fmt::format("{}: {} weights given for {} objectives",
-                                              variant_.name, weights.size(), reward_size_));
-    check_weights(weights, "weights");
-    weights_.assign(weights.begin(), weights.end());
+    weights_ = agent_weights(weights, reward_size_, algorithm());
     refresh_weights();
   }
 
   void save(const std::filesystem::path& dir) const override {
-    CheckpointWriter writer(dir, algorithm());
-    CheckpointMembers m(writer);
-    const_cast<DeterministicActorCritic&>(*this).members(m);  // a writer only reads the members
-    writer.commit();
+    // A writer only reads the members.
+    save_members(dir, algorithm(), [this](CheckpointMembers& m) {
+      const_cast<DeterministicActorCritic&>(*this).members(m);
+    });
   }
 
   void load(const std::filesystem::path& dir) override {
-    CheckpointReader reader(dir, algorithm());
-    CheckpointMembers m(reader);
-    members(m);
+    load_members(dir, algorithm(), [this](CheckpointMembers& m) { members(m); });
     refresh_weights();
   }
 

@@ -7,6 +7,7 @@
 // save leaves the previous checkpoint intact. Loading checks format, algorithm, hashes, parameter
 // names and shapes, and throws std::invalid_argument saying which of them failed.
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <span>
 #include <sstream>
@@ -118,6 +119,13 @@ class CheckpointMembers {
   CheckpointWriter* writer_ = nullptr;
   CheckpointReader* reader_ = nullptr;
 };
+
+// An agent's save() and load(): its one list of members (`members`) walked by a writer and
+// committed, or by a reader.
+void save_members(const std::filesystem::path& dir, const std::string& algorithm,
+                  const std::function<void(CheckpointMembers&)>& members);
+void load_members(const std::filesystem::path& dir, const std::string& algorithm,
+                  const std::function<void(CheckpointMembers&)>& members);
 
 // Makes the complete folder `staged` visible as `dir` in one atomic step (renameat2 with
 // RENAME_EXCHANGE, then the previous folder is removed; a plain rename when `dir` is new), syncing
