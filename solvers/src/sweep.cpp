@@ -138,10 +138,7 @@ SweepStart begin_sweep(const problem::Problem& problem, const SolverOptions& opt
 SolverResult weighted_sum_sweep(const problem::Problem& problem, const LocalSolver& solver,
                                 const SolverOptions& options) {
   SweepStart begun = begin_sweep(problem, options);
-  SolverResult& result = begun.result;
-  std::vector<double>& x = begun.x;
-  const std::vector<double>& scales = begun.scales;
-  const auto start = begun.start;
+  auto& [start, result, x, scales] = begun;
 
   Multipliers duals;
   if (problem.objective_count() == 1) {
@@ -172,10 +169,7 @@ SolverResult epsilon_constraint_sweep(const problem::Problem& problem, const Loc
   check_objective_count(problem);
   if (problem.objective_count() == 1) return weighted_sum_sweep(problem, solver, options);
   SweepStart begun = begin_sweep(problem, options);
-  SolverResult& result = begun.result;
-  std::vector<double>& x = begun.x;
-  const std::vector<double>& scales = begun.scales;
-  const auto start = begun.start;
+  auto& [start, result, x, scales] = begun;
 
   Multipliers duals;
   constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
