@@ -98,6 +98,15 @@ fi
     SELECT experiment, solver, COUNT(*), printf('%.2f h', SUM(wall_s) / 3600.0) FROM runs
     WHERE status = 'done' GROUP BY experiment, solver ORDER BY experiment, solver" |
     sed 's/^/| /; s/$/ |/'
+  echo
+  echo "By the day the cells finished (UTC; a study run in pieces may span machines, and PROVENANCE's"
+  echo "commands say which ran where):"
+  echo
+  echo "| day | experiment | runs | compute |"
+  echo "|---|---|---:|---:|"
+  sqlite3 -readonly -separator ' | ' "$snapshot" "
+    SELECT substr(finished_at, 1, 10), experiment, COUNT(*), printf('%.2f h', SUM(wall_s) / 3600.0)
+    FROM runs WHERE status = 'done' GROUP BY 1, 2 ORDER BY 1, 2" | sed 's/^/| /; s/$/ |/'
 } > "$out/PROVENANCE.md.new"
 mv "$out/PROVENANCE.md.new" "$out/PROVENANCE.md"
 echo "export-results: wrote $out: $kept"

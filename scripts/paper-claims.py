@@ -11,7 +11,14 @@ for each reading (jamming.alice_cancels false = as printed, true = Alice cancels
 * which solver has the highest mean f1 and the lowest mean f2 among those whose runs are mostly
   feasible, and whether its interval is apart from the runner-up's.
 
+With --sweep KEY (the P_max and I_0 sweeps, fig:compareP and fig:compareI0) it prints instead, per
+reading and solver, the mean f1 with its interval at each swept value, the swept value where the mean
+f1 is highest, the Spearman correlation of f1 with the swept value over all runs, and the largest
+drop of the mean between neighbouring values (where a knee would be).
+
 Usage: scripts/paper-claims.py DB [--experiment comparison:paper]
+       scripts/paper-claims.py DB --experiment pmax_sweep:paper --sweep uav_model.power_max_dbm
+       scripts/paper-claims.py DB --experiment i0_sweep:paper --sweep radio.interference_limit_dbm
 Runs on Debian's /usr/bin/python3 (pandas, scipy).
 """
 import argparse
@@ -39,10 +46,44 @@ def reading_of(parameters):
     return "alice_cancels" if json.loads(parameters).get("jamming.alice_cancels") else "printed"
 
 
+def sweep_claims(runs, key):
+    """fig:compareP / fig:compareI0: f1 against the swept value, per reading and solver."""
+    runs = runs.assign(value=runs.parameters.map(lambda p: json.loads(p).get(key)))
+    values = sorted(runs.value.dropna().unique())
+    for reading, group in runs.groupby("reading"):
+        print(f"## Reading: {reading} ({key})\n")
+        head = " | ".join(f"{v:g}" for v in values)
+        print(f"| solver | runs | {head} | best at | Spearman rho (p) | largest drop |")
+        print("|---|---:|" + "---:|" * len(values) + "---:|---:|---|")
+        for solver, g in group.groupby("solver"):
+            cells, means = [], []
+            for v in values:
+                f1 = interval(g[g.value == v].f1_secrecy_bps_hz)
+                means.append(f1[0])
+                cells.append("—" if pd.isna(f1[0]) else
+                             f"{f1[0]:.2f}" + ("" if pd.isna(f1[1]) else f" [{f1[1]:.2f}, {f1[2]:.2f}]"))
+            m = pd.Series(means, index=values).dropna()
+            d = g.dropna(subset=["f1_secrecy_bps_hz"])
+            rho = stats.spearmanr(d.value, d.f1_secrecy_bps_hz) if d.value.nunique() > 1 else None
+            rho_text = "—" if rho is None or pd.isna(rho[0]) else f"{rho[0]:+.2f} ({rho[1]:.2g})"
+            drops = m.diff().iloc[1:]
+            if drops.empty:
+                drop_text = "—"
+            elif drops.min() >= -0.005:
+                drop_text = "none"
+            else:
+                to = drops.idxmin()
+                drop_text = f"{drops.min():+.2f} from {m.index[list(m.index).index(to) - 1]:g} to {to:g}"
+            best = "—" if m.empty else ("flat" if m.max() - m.min() < 0.005 else f"{m.idxmax():g}")
+            print(f"| {solver} | {len(g)} | " + " | ".join(cells) + f" | {best} | {rho_text} | {drop_text} |")
+        print()
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("database")
     parser.add_argument("--experiment", default="comparison:paper")
+    parser.add_argument("--sweep", metavar="KEY", help="the swept grid key of a sweep study")
     args = parser.parse_args()
     db = sqlite3.connect(f"file:{args.database}?mode=ro", uri=True)
     runs = pd.read_sql_query(
@@ -55,6 +96,9 @@ def main():
     metrics = pd.read_sql_query("SELECT run_key, name, value FROM metrics", db)
     wide = metrics.pivot_table(index="run_key", columns="name", values="value").reset_index()
     runs = runs.merge(wide, on="run_key", how="left")
+    if args.sweep:
+        sweep_claims(runs, args.sweep)
+        return
     slots = pd.read_sql_query(
         "SELECT run_key, idx, y FROM curves WHERE curve = 'secrecy_per_slot'", db)
     slots = slots.merge(runs[["run_key", "solver", "seed", "reading"]], on="run_key")
