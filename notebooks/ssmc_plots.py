@@ -51,7 +51,7 @@ SOLVER_COLOURS = {
     "hover": "#e6ab02",
     "random": "#bcbd22",
     "transsac": "#d62728",
-    "transsac-fixed-weight": "#ff9896",  # the MAB ablation of the comparison study
+    "transsac-fixed-weight": "#f4a582",  # the MAB ablation of the comparison study (drawn dashed)
     "sac": "#ff7f0e",
     "td3": "#e377c2",
     "ddpg": "#8e0152",
@@ -122,6 +122,12 @@ def display(solver: str) -> str:
     """A solver's label in figures: the offline mode spelt out, `ipopt (planned)`."""
     return solver.replace("[mode=clairvoyant]", " (clairvoyant)").replace("[mode=planned]",
                                                                             " (planned)")
+
+
+def _line(solver: str) -> str:
+    """Dashed for a variant drawn beside its base in the base's hue (the MAB ablation
+    `transsac-fixed-weight` beside TransSAC, a planned offline run beside its clairvoyant one)."""
+    return "--" if _planned(solver) or solver == "transsac-fixed-weight" else "-"
 
 
 def _marker(solver: str) -> str:
@@ -445,8 +451,11 @@ def run_hypervolumes(study: Study) -> pd.DataFrame:
 # --- figures --------------------------------------------------------------------------------
 
 def _legend(ax, **kw):
+    """A legend outside the data: above the axes unless the caller places it."""
     handles, labels = ax.get_legend_handles_labels()
     if handles:
+        if "loc" not in kw:
+            kw.update(loc="lower center", bbox_to_anchor=(0.5, 1.02), borderaxespad=0)
         ax.legend(**kw)
 
 
@@ -486,12 +495,13 @@ def _quantity_label(quantity: str) -> str:
     return "average reward" if "reward" in quantity else quantity.replace("_", " ")
 
 
-def _return_axis(ax, values) -> None:
+def _return_axis(ax) -> None:
     """Returns span the penalised episodes (thousands below zero) and the good ones (tens): a
-    symmetric-log axis, linear within +-10, keeps both readable."""
-    values = np.asarray(values, dtype=float)
-    values = values[np.isfinite(values)]
-    if len(values) and values.min() < -100:
+    symmetric-log axis, linear within +-10, keeps both readable. Decided on what is drawn (the
+    median and interquartile bands set the limits), not on single outlying episodes: a band that
+    stays within tens keeps a linear axis with readable ticks."""
+    lo, _ = ax.get_ylim()
+    if lo < -100:
         ax.set_yscale("symlog", linthresh=10)
         ax.yaxis.set_major_locator(
             matplotlib.ticker.SymmetricalLogLocator(base=10, linthresh=10, subs=[1, 2, 5]))
@@ -523,7 +533,7 @@ def hyperparameter_figure(study: Study):
         ax.set_title(f"({labels[k]}) {PARAMETER_LABELS[key]}")
         _legend(ax, loc="lower right")
     if data.quantity.iloc[0].endswith("return"):
-        _return_axis(axes[0], data.value)
+        _return_axis(axes[0])
     axes[0].set_ylabel(_quantity_label(data.quantity.iloc[0]))
     fig.tight_layout()
     return fig
@@ -540,7 +550,8 @@ def secrecy_vs_optimum_figure(study: Study):
         if solver == "non_uav":
             continue
         b = band(curves[curves.solver == solver], "x", "y")
-        style = dict(ls="--", lw=1.2) if solver == "optimal" else {}
+        style = dict(ls="--", lw=1.2) if solver == "optimal" else \
+            dict(ls=":") if _planned(solver) else {}
         ax.plot(b.x, b["mid"], color=colour(solver), label=solver, **style)
         ax.fill_between(b.x, b.lo, b.hi, color=colour(solver), alpha=0.15, lw=0)
     ax.set_xlabel("time slot $t$")
@@ -564,6 +575,7 @@ def uav_vs_non_uav_figure(study: Study):
         d = t[t.solver == solver].set_index("seed").reindex(seeds)
         ax.bar(np.arange(len(seeds)) + (j - (len(solvers) - 1) / 2) * width,
                d.f1_secrecy_bps_hz, width, color=colour(solver),
+               hatch="////" if _planned(solver) else None, edgecolor="white" if _planned(solver) else None,
                label="non-UAV" if solver == "non_uav" else f"UAV: {solver}")
     ax.set_xticks(np.arange(len(seeds)), [str(s) for s in seeds])
     ax.set_xlabel("realisation (seed)")
@@ -632,13 +644,13 @@ def convergence_figure(study: Study):
         if d.empty:
             continue
         b = band(d, "episode", "value")
-        ax.plot(b.episode, b["mid"], color=colour(solver), label=solver)
+        ax.plot(b.episode, b["mid"], color=colour(solver), label=solver, ls=_line(solver))
         ax.fill_between(b.episode, b.lo, b.hi, color=colour(solver), alpha=0.2, lw=0)
     ax.set_xlabel("training episode")
     if data.quantity.iloc[0].endswith("return"):
-        _return_axis(ax, data.value)
+        _return_axis(ax)
     ax.set_ylabel(_quantity_label(data.quantity.iloc[0]))
-    _legend(ax)
+    _legend(ax, ncol=3)
     fig.tight_layout()
     return fig
 
@@ -857,7 +869,8 @@ def scenario_figure(study: Study, seed=None):
         reference = t
         for u in range(_count(t.columns, "uav")):
             ax.plot(t[f"uav{u}_y_m"], t[f"uav{u}_x_m"], t[f"uav{u}_z_m"], color=colour(solver),
-                    lw=0.9, label=solver if u == 0 else None)
+                    lw=0.9, ls="--" if _planned(solver) else "-",
+                    label=solver if u == 0 else None)
             ax.scatter([t[f"uav{u}_y_m"].iloc[0]], [t[f"uav{u}_x_m"].iloc[0]],
                        [t[f"uav{u}_z_m"].iloc[0]], color=colour(solver), s=6)
     for who, shades in (("alice", VESSEL_COLOURS["alice"]), ("eve", VESSEL_COLOURS["eve"])):
