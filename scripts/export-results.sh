@@ -4,10 +4,12 @@
 #   OUT/paper.db            a consistent snapshot of the database (SQLite's online backup, safe while
 #                           a sweep is still writing), when it is at most SSMC_EXPORT_MAX_MB (20) MB;
 #   OUT/paper.db.xz         else the snapshot xz-compressed, when that is at most that size
+#                           (a snapshot over the limit first loses the front rows' decision vectors)
 #                           (scripts/make-figures.sh reads it as it is)
 #   OUT/report/             `ssmc report` of every experiment in it: Markdown, CSV, JSON; where a
 #                           database copy is kept, without the per-run folders (fronts/,
-#                           trajectories/: megabytes that `ssmc report --db` of the copy rewrites)
+#                           trajectories/) and curves.csv: megabytes that `ssmc report --db` of
+#                           the copy rewrites
 #   OUT/PROVENANCE.md       the commands, the commits, the machine, per experiment the cells done
 #                           and the compute they took (sum of the cells' wall times)
 # Usage: scripts/export-results.sh DB OUT [SWEEP-COMMAND ...]
@@ -41,15 +43,26 @@ rm -rf "$out/report.new"
 rm -rf "$out/report"
 mv "$out/report.new" "$out/report"
 rm -f "$out/paper.db" "$out/paper.db.xz"
+# Over the limit: the copy leaves out the decision vectors of the front rows (extra `decision`, the
+# swarm solvers' archives hold a hundred points of 160 values a run), which no table or figure
+# reads; report/ above is of the whole database, and rerunning a cell gives them back.
+slim=""
+if [ "$size_mb" -gt "$max_mb" ]; then
+  sqlite3 "$snapshot" "UPDATE fronts SET extras = json_remove(extras, '\$.decision')
+                       WHERE json_extract(extras, '\$.decision') IS NOT NULL; VACUUM;"
+  full_mb=$size_mb
+  size_mb=$(( $(stat -c %s "$snapshot") / 1048576 ))
+  slim=" without the front rows' decision vectors ($full_mb MB with them; no table or figure reads them, rerunning a cell writes them)"
+fi
 if [ "$size_mb" -le "$max_mb" ]; then
   cp "$snapshot" "$out/paper.db"
-  kept="\`paper.db\` ($size_mb MB, a snapshot of the database)"
+  kept="\`paper.db\` ($size_mb MB, a snapshot of the database$slim)"
 else
   xz -T1 -6 -c "$snapshot" > "$out/paper.db.xz.new"
   xz_mb=$(( $(stat -c %s "$out/paper.db.xz.new") / 1048576 ))
   if [ "$xz_mb" -le "$max_mb" ]; then
     mv "$out/paper.db.xz.new" "$out/paper.db.xz"
-    kept="\`paper.db.xz\` (the $size_mb MB snapshot of the database, xz-compressed to $xz_mb MB; \`xz -dk\` it, or pass it to scripts/make-figures.sh as it is)"
+    kept="\`paper.db.xz\` (the $size_mb MB snapshot of the database$slim, xz-compressed to $xz_mb MB; \`xz -dk\` it, or pass it to scripts/make-figures.sh as it is)"
   else
     rm -f "$out/paper.db.xz.new"
     kept="no database copy ($size_mb MB, $xz_mb MB compressed, is over SSMC_EXPORT_MAX_MB = $max_mb MB): the CSV of \`report/\` only"
@@ -57,8 +70,8 @@ else
 fi
 
 if [ -f "$out/paper.db" ] || [ -f "$out/paper.db.xz" ]; then
-  rm -rf "$out"/report/*/fronts "$out"/report/*/trajectories
-  kept="$kept, and \`report/\` without its per-run fronts/ and trajectories/ folders (\`ssmc report --db\` of the copy writes them)"
+  rm -rf "$out"/report/*/fronts "$out"/report/*/trajectories "$out"/report/*/curves.csv
+  kept="$kept, and \`report/\` without its per-run fronts/ and trajectories/ folders and its curves.csv (per-slot and training curves, megabytes per sweep; \`ssmc report --db\` of the copy writes them)"
 else
   kept="$kept, and \`report/\` (\`ssmc report\` of it)"
 fi
