@@ -550,8 +550,7 @@ def secrecy_vs_optimum_figure(study: Study):
         if solver == "non_uav":
             continue
         b = band(curves[curves.solver == solver], "x", "y")
-        style = dict(ls="--", lw=1.2) if solver == "optimal" else \
-            dict(ls=":") if _planned(solver) else {}
+        style = dict(ls="--", lw=1.2) if solver == "optimal" else dict(ls=_line(solver))
         ax.plot(b.x, b["mid"], color=colour(solver), label=solver, **style)
         ax.fill_between(b.x, b.lo, b.hi, color=colour(solver), alpha=0.15, lw=0)
     ax.set_xlabel("time slot $t$")
@@ -869,7 +868,7 @@ def scenario_figure(study: Study, seed=None):
         reference = t
         for u in range(_count(t.columns, "uav")):
             ax.plot(t[f"uav{u}_y_m"], t[f"uav{u}_x_m"], t[f"uav{u}_z_m"], color=colour(solver),
-                    lw=0.9, ls="--" if _planned(solver) else "-",
+                    lw=0.9, ls=_line(solver),
                     label=solver if u == 0 else None)
             ax.scatter([t[f"uav{u}_y_m"].iloc[0]], [t[f"uav{u}_x_m"].iloc[0]],
                        [t[f"uav{u}_z_m"].iloc[0]], color=colour(solver), s=6)

@@ -73,7 +73,7 @@ def sweep_claims(runs, key):
                 drop_text = "none"
             else:
                 to = drops.idxmin()
-                drop_text = f"{drops.min():+.2f} from {m.index[list(m.index).index(to) - 1]:g} to {to:g}"
+                drop_text = f"{drops.min():+.2f} from {m.index[m.index.get_loc(to) - 1]:g} to {to:g}"
             best = "—" if m.empty else ("flat" if m.max() - m.min() < 0.005 else f"{m.idxmax():g}")
             print(f"| {solver} | {len(g)} | " + " | ".join(cells) + f" | {best} | {rho_text} | {drop_text} |")
         print()
