@@ -16,9 +16,15 @@ reading and solver, the mean f1 with its interval at each swept value, the swept
 f1 is highest, the Spearman correlation of f1 with the swept value over all runs, and the largest
 drop of the mean between neighbouring values (where a knee would be).
 
+With --hyperparameters (the hyper-parameters study, fig:compare2) it prints, per reading and per
+varied setting (learning rate, neurons, update rate), the plateau of the evaluation return (the mean
+of the last five evaluations of each run, then over seeds with its interval) and the played episodes'
+mean f1, and which value is highest on each, with whether its interval is apart from the runner-up's.
+
 Usage: scripts/paper-claims.py DB [--experiment comparison:paper]
        scripts/paper-claims.py DB --experiment pmax_sweep:paper --sweep uav_model.power_max_dbm
        scripts/paper-claims.py DB --experiment i0_sweep:paper --sweep radio.interference_limit_dbm
+       scripts/paper-claims.py DB --experiment hyperparameters:paper --hyperparameters
 Runs on Debian's /usr/bin/python3 (pandas, scipy).
 """
 import argparse
@@ -79,11 +85,54 @@ def sweep_claims(runs, key):
         print()
 
 
+PLATEAU_EVALUATIONS = 5
+
+
+def best_of(column):
+    """The value with the highest mean and whether its interval is apart from the runner-up's."""
+    ranked = sorted(((v, c) for v, c in column.items() if not pd.isna(c[0])), key=lambda vc: -vc[1][0])
+    if len(ranked) < 2:
+        return "—"
+    (v1, c1), (v2, c2) = ranked[0], ranked[1]
+    apart = not pd.isna(c1[1]) and not pd.isna(c2[2]) and c1[1] > c2[2]
+    return f"{v1:g} ({'apart from' if apart else 'overlaps'} {v2:g})"
+
+
+def hyperparameter_claims(runs, evaluations):
+    """fig:compare2: per reading and varied setting, the evaluation-return plateau and played f1."""
+    plateau = (evaluations.sort_values("idx").groupby("run_key").y
+               .apply(lambda y: y.iloc[-PLATEAU_EVALUATIONS:].mean()).rename("plateau"))
+    runs = runs.merge(plateau, left_on="run_key", right_index=True, how="left")
+    settings = runs.solver.str.extract(r"\[(\w+)=([^\]]+)\]")
+    runs = runs.assign(setting=settings[0], value=settings[1].astype(float))
+    for reading, group in runs.groupby("reading"):
+        print(f"## Reading: {reading} (plateau: mean of the last {PLATEAU_EVALUATIONS} evaluation returns)\n")
+        print("| setting | value | runs (seeds) | evaluation-return plateau [95 % CI] | played f1 [95 % CI] |")
+        print("|---|---:|---|---:|---:|")
+        best = []
+        for setting, g in group.groupby("setting"):
+            plateaus, f1s = {}, {}
+            for value, h in sorted(g.groupby("value"), key=lambda vh: vh[0]):
+                plateaus[value] = interval(h.plateau)
+                f1s[value] = interval(h.f1_secrecy_bps_hz)
+                seeds = ",".join(str(s) for s in sorted(h.seed))
+                p, f = plateaus[value], f1s[value]
+                ci = lambda c, d: f"{c[0]:.{d}f}" + ("" if pd.isna(c[1]) else f" [{c[1]:.{d}f}, {c[2]:.{d}f}]")
+                print(f"| {setting} | {value:g} | {len(h)} ({seeds}) | {ci(p, 1)} | {ci(f, 2)} |")
+            best.append((setting, best_of(plateaus), best_of(f1s)))
+        print()
+        for setting, by_plateau, by_f1 in best:
+            print(f"- {setting}: highest plateau at {by_plateau}; highest played f1 at {by_f1}")
+        print()
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("database")
     parser.add_argument("--experiment", default="comparison:paper")
     parser.add_argument("--sweep", metavar="KEY", help="the swept grid key of a sweep study")
+    parser.add_argument("--hyperparameters", action="store_true",
+                        help="the hyper-parameters study's claims (fig:compare2)")
     args = parser.parse_args()
     db = sqlite3.connect(f"file:{args.database}?mode=ro", uri=True)
     runs = pd.read_sql_query(
@@ -98,6 +147,11 @@ def main():
     runs = runs.merge(wide, on="run_key", how="left")
     if args.sweep:
         sweep_claims(runs, args.sweep)
+        return
+    if args.hyperparameters:
+        evaluations = pd.read_sql_query(
+            "SELECT run_key, idx, y FROM curves WHERE curve = 'evaluation_return'", db)
+        hyperparameter_claims(runs, evaluations[evaluations.run_key.isin(runs.run_key)])
         return
     slots = pd.read_sql_query(
         "SELECT run_key, idx, y FROM curves WHERE curve = 'secrecy_per_slot'", db)
