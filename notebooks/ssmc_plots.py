@@ -514,7 +514,7 @@ def hyperparameter_figure(study: Study):
     if data.empty:
         return None
     axes_keys = [k for k in ("learning_rate", "hidden_width", "soft_update")]
-    fig, axes = plt.subplots(1, 3, figsize=(DOUBLE_COLUMN_IN, 2.2), sharey=True)
+    fig, axes = plt.subplots(1, 3, figsize=(DOUBLE_COLUMN_IN, 2.8), sharey=True)
     labels = "abc"
     for k, (ax, key) in enumerate(zip(axes, axes_keys)):
         runs = study.runs[study.runs.solver.str.contains(f"{key}=", regex=False)]
@@ -531,7 +531,8 @@ def hyperparameter_figure(study: Study):
             ax.fill_between(b.episode, b.lo, b.hi, color=c, alpha=0.2, lw=0)
         ax.set_xlabel("training episode")
         ax.set_title(f"({labels[k]}) {PARAMETER_LABELS[key]}")
-        _legend(ax, loc="lower right")
+        # Below each panel's axis label: the curves fill the panel, and the title is above.
+        _legend(ax, loc="upper center", bbox_to_anchor=(0.5, -0.3), ncol=2, borderaxespad=0)
     if data.quantity.iloc[0].endswith("return"):
         _return_axis(axes[0])
     axes[0].set_ylabel(_quantity_label(data.quantity.iloc[0]))

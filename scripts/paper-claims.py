@@ -94,8 +94,9 @@ def best_of(column):
     if len(ranked) < 2:
         return "—"
     (v1, c1), (v2, c2) = ranked[0], ranked[1]
-    apart = not pd.isna(c1[1]) and not pd.isna(c2[2]) and c1[1] > c2[2]
-    return f"{v1:g} ({'apart from' if apart else 'overlaps'} {v2:g})"
+    if pd.isna(c1[1]) or pd.isna(c2[2]):
+        return f"{v1:g} (then {v2:g}; no interval from one seed)"
+    return f"{v1:g} ({'apart from' if c1[1] > c2[2] else 'overlaps'} {v2:g})"
 
 
 def hyperparameter_claims(runs, evaluations):
