@@ -48,6 +48,20 @@ def interval(values):
     return mean, mean - half, mean + half
 
 
+def interval_text(c, digits):
+    """`mean [lo, hi]` of an interval(), the mean alone where one run gives no interval."""
+    if pd.isna(c[0]):
+        return "—"
+    return f"{c[0]:.{digits}f}" + ("" if pd.isna(c[1]) else f" [{c[1]:.{digits}f}, {c[2]:.{digits}f}]")
+
+
+def curve(db, name, experiment):
+    """One stored curve of every run of the experiment (the curves table holds every study's)."""
+    return pd.read_sql_query(
+        "SELECT c.run_key, c.idx, c.y FROM curves c JOIN runs r ON r.run_key = c.run_key "
+        "WHERE c.curve = ? AND r.experiment = ?", db, params=(name, experiment))
+
+
 def reading_of(parameters):
     return "alice_cancels" if json.loads(parameters).get("jamming.alice_cancels") else "printed"
 
@@ -66,8 +80,7 @@ def sweep_claims(runs, key):
             for v in values:
                 f1 = interval(g[g.value == v].f1_secrecy_bps_hz)
                 means.append(f1[0])
-                cells.append("—" if pd.isna(f1[0]) else
-                             f"{f1[0]:.2f}" + ("" if pd.isna(f1[1]) else f" [{f1[1]:.2f}, {f1[2]:.2f}]"))
+                cells.append(interval_text(f1, 2))
             m = pd.Series(means, index=values).dropna()
             d = g.dropna(subset=["f1_secrecy_bps_hz"])
             rho = stats.spearmanr(d.value, d.f1_secrecy_bps_hz) if d.value.nunique() > 1 else None
@@ -113,13 +126,12 @@ def hyperparameter_claims(runs, evaluations):
         best = []
         for setting, g in group.groupby("setting"):
             plateaus, f1s = {}, {}
-            for value, h in sorted(g.groupby("value"), key=lambda vh: vh[0]):
+            for value, h in g.groupby("value"):
                 plateaus[value] = interval(h.plateau)
                 f1s[value] = interval(h.f1_secrecy_bps_hz)
                 seeds = ",".join(str(s) for s in sorted(h.seed))
-                p, f = plateaus[value], f1s[value]
-                ci = lambda c, d: f"{c[0]:.{d}f}" + ("" if pd.isna(c[1]) else f" [{c[1]:.{d}f}, {c[2]:.{d}f}]")
-                print(f"| {setting} | {value:g} | {len(h)} ({seeds}) | {ci(p, 1)} | {ci(f, 2)} |")
+                print(f"| {setting} | {value:g} | {len(h)} ({seeds}) | {interval_text(plateaus[value], 1)} | "
+                      f"{interval_text(f1s[value], 2)} |")
             best.append((setting, best_of(plateaus), best_of(f1s)))
         print()
         for setting, by_plateau, by_f1 in best:
@@ -150,13 +162,9 @@ def main():
         sweep_claims(runs, args.sweep)
         return
     if args.hyperparameters:
-        evaluations = pd.read_sql_query(
-            "SELECT run_key, idx, y FROM curves WHERE curve = 'evaluation_return'", db)
-        hyperparameter_claims(runs, evaluations[evaluations.run_key.isin(runs.run_key)])
+        hyperparameter_claims(runs, curve(db, "evaluation_return", args.experiment))
         return
-    slots = pd.read_sql_query(
-        "SELECT run_key, idx, y FROM curves WHERE curve = 'secrecy_per_slot'", db)
-    slots = slots.merge(runs[["run_key", "solver", "seed", "reading"]], on="run_key")
+    slots = curve(db, "secrecy_per_slot", args.experiment).merge(runs[["run_key", "solver", "seed", "reading"]], on="run_key")
 
     for reading, group in runs.groupby("reading"):
         print(f"## Reading: {reading}\n")
