@@ -53,7 +53,7 @@ function(ssmc_add_test_executable name)
   endif()
 endfunction()
 
-foreach(area core pareto solvers drl experiments notebooks python package)
+foreach(area core pareto solvers drl experiments notebooks scripts python package)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -21,6 +21,9 @@ import sys
 import time
 import tomllib
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
+from checks import check, failures, run  # noqa: E402
+
 STUDIES = ["secrecy_episode", "comparison", "pmax_sweep", "i0_sweep", "appendix_a_two_uavs",
            "appendix_b_trajectories", "appendix_c_constraints", "appendix_d_latency",
            "hyperparameters"]
@@ -38,19 +41,6 @@ EXPECTED = {
     "appendix_d_latency": [("decision_latency", None)],
 }
 MAX_WIDTH_IN = 7.16 + 0.3  # IEEEtran \textwidth; tight bounding boxes may add a few points
-
-failures = []
-
-
-def check(condition: bool, what: str) -> None:
-    print(("ok    " if condition else "FAIL  ") + what)
-    if not condition:
-        failures.append(what)
-
-
-def run(cmd, **kw) -> subprocess.CompletedProcess:
-    print("$ " + " ".join(str(c) for c in cmd), flush=True)
-    return subprocess.run([str(c) for c in cmd], capture_output=True, text=True, **kw)
 
 
 def toml_value(v) -> str:
