@@ -15,6 +15,7 @@ import json
 import math
 import os
 import pathlib
+import re
 import sqlite3
 import sys
 import tomllib
@@ -793,9 +794,27 @@ def hypervolume_box_figure(study: Study):
     return fig
 
 
+def not_swept(study: Study) -> list:
+    """The comparison study's solvers (same store) that this study has no finished run of: a
+    sweep figure names them, so that a method missing from it reads as not run, not as lost."""
+    if study.name == "comparison":
+        return []
+    comparison = study.store.study("comparison", quiet=True)
+    if comparison is None:
+        return []
+    mine = {re.sub(r"\[.*\]$", "", s) for s in study.solvers()}
+    absent = []
+    for s in comparison.solvers():
+        base = re.sub(r"\[.*\]$", "", s)  # one name for a solver's modes
+        if base not in mine and base not in absent:
+            absent.append(base)
+    return absent
+
+
 def sweep_figure(study: Study, key: str):
     """Paper fig:compareP / fig:compareI0: median f1 and f2 against the swept value, every solver
-    (one without a feasible point is named in the legend), interquartile error bars over seeds."""
+    (one without a feasible point is named in the legend, and so are the comparison's solvers
+    that the sweep did not run), interquartile error bars over seeds."""
     t = study.table()
     if key not in t or "f1_secrecy_bps_hz" not in t:
         return None
@@ -824,6 +843,10 @@ def sweep_figure(study: Study, key: str):
     fig.legend(handles, labels, loc="lower center", ncol=min(7, len(labels)),
                bbox_to_anchor=(0.5, 1.0))
     fig.tight_layout()
+    absent = not_swept(study)
+    if absent:
+        fig.text(0.5, 0.0, "Not run in this sweep (the comparison study has them): " + ", ".join(absent),
+                 ha="center", va="top", fontsize=6.5, color="#444444")
     return fig
 
 

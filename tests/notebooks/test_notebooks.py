@@ -203,6 +203,16 @@ def every_notebook(args) -> None:
     index = out / "index.html"
     check(index.is_file() and "decision_latency.png" in index.read_text(),
           "index.html links the figures")
+    # The sweep figures name the comparison's methods that a sweep did not run (one name per
+    # solver, its offline modes folded), so an absent method reads as not run.
+    sys.path.insert(0, str(args.source / "notebooks"))
+    import ssmc_plots
+    store = ssmc_plots.Store(db)
+    base = lambda solvers: {s.split("[")[0] for s in solvers}  # noqa: E731
+    swept, compared = base(store.study("pmax_sweep").solvers()), base(store.study("comparison").solvers())
+    absent = ssmc_plots.not_swept(store.study("pmax_sweep"))
+    check(len(absent) == len(set(absent)) and set(absent) == compared - swept and absent,
+          f"the P_max figure names the comparison's methods it did not run ({absent})")
 
 
 def same_per_run(ours_frame, column: str, report_csv: pathlib.Path, what: str) -> dict:
