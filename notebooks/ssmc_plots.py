@@ -15,7 +15,6 @@ import json
 import math
 import os
 import pathlib
-import re
 import sqlite3
 import sys
 import tomllib
@@ -103,9 +102,14 @@ def use_paper_style() -> None:
     plt.rcParams.update(PAPER_STYLE)
 
 
+def base_name(solver: str) -> str:
+    """A solver's label without its grid values: `ipopt[mode=planned]` -> `ipopt`."""
+    return solver.split("[", 1)[0]
+
+
 def colour(solver: str) -> str:
     """The solver's colour; a variant `transsac-lr[...]` or label takes its base algorithm's."""
-    base = solver.split("[", 1)[0]
+    base = base_name(solver)
     if base in SOLVER_COLOURS:
         return SOLVER_COLOURS[base]
     for name in sorted(SOLVER_COLOURS, key=len, reverse=True):
@@ -802,13 +806,9 @@ def not_swept(study: Study) -> list:
     comparison = study.store.study("comparison", quiet=True)
     if comparison is None:
         return []
-    mine = {re.sub(r"\[.*\]$", "", s) for s in study.solvers()}
-    absent = []
-    for s in comparison.solvers():
-        base = re.sub(r"\[.*\]$", "", s)  # one name for a solver's modes
-        if base not in mine and base not in absent:
-            absent.append(base)
-    return absent
+    mine = {base_name(s) for s in study.solvers()}
+    # One name for a solver's modes, in the comparison's order.
+    return [b for b in dict.fromkeys(base_name(s) for s in comparison.solvers()) if b not in mine]
 
 
 def sweep_figure(study: Study, key: str):

@@ -208,8 +208,8 @@ def every_notebook(args) -> None:
     sys.path.insert(0, str(args.source / "notebooks"))
     import ssmc_plots
     store = ssmc_plots.Store(db)
-    base = lambda solvers: {s.split("[")[0] for s in solvers}  # noqa: E731
-    swept, compared = base(store.study("pmax_sweep").solvers()), base(store.study("comparison").solvers())
+    swept = {ssmc_plots.base_name(s) for s in store.study("pmax_sweep").solvers()}
+    compared = {ssmc_plots.base_name(s) for s in store.study("comparison").solvers()}
     absent = ssmc_plots.not_swept(store.study("pmax_sweep"))
     check(len(absent) == len(set(absent)) and set(absent) == compared - swept and absent,
           f"the P_max figure names the comparison's methods it did not run ({absent})")
