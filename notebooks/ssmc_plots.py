@@ -906,7 +906,10 @@ def scenario_figure(study: Study, seed=None):
     ax.set_zlabel("altitude $z$ (m)", labelpad=-4)
     ax.tick_params(pad=-2)
     ax.set_title("(a) vessel and UAV trajectories")
-    ax.legend(fontsize=5, loc="upper left", bbox_to_anchor=(-0.15, 1.0), ncol=2)
+    # Below both panels: inside the 3-D panel, with ten or more solvers, it covered trajectories.
+    handles, labels = ax.get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=5, loc="upper center", bbox_to_anchor=(0.5, 0.02),
+               ncol=min(6, len(labels)))
     b = fig.add_subplot(gs[1])
     north, east = ground_track_km(reference, earth_radius_m)
     points = b.scatter(east, north, c=reference.satellite_elevation_deg, s=6, cmap="plasma")
