@@ -464,6 +464,16 @@ def _legend(ax, **kw):
         ax.legend(**kw)
 
 
+def _figure_legend(fig, ax, max_columns=None, below=False, **kw):
+    """One legend for the whole figure, from `ax`'s entries, outside every panel: above the panels,
+    or below them where a 3-D panel leaves no room above."""
+    handles, labels = ax.get_legend_handles_labels()
+    if handles:
+        loc, anchor = ("upper center", (0.5, 0.02)) if below else ("lower center", (0.5, 1.0))
+        fig.legend(handles, labels, loc=loc, bbox_to_anchor=anchor,
+                   ncol=min(max_columns or len(labels), len(labels)), **kw)
+
+
 def _grid_value_label(key: str, value) -> str:
     short = {"learning_rate": "LR", "hidden_width": "neurons", "soft_update": "UR"}
     return f"{short.get(key, key)} = {value:g}" if isinstance(value, (int, float)) else f"{value}"
@@ -839,9 +849,7 @@ def sweep_figure(study: Study, key: str):
         ax.set_xlabel(PARAMETER_LABELS.get(key, key))
         ax.set_title(title)
         ax.set_xticks(sorted(t[key].dropna().unique()))
-    handles, labels = a.get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=min(7, len(labels)),
-               bbox_to_anchor=(0.5, 1.0))
+    _figure_legend(fig, a, max_columns=7)
     fig.tight_layout()
     absent = not_swept(study)
     if absent:
@@ -907,9 +915,7 @@ def scenario_figure(study: Study, seed=None):
     ax.tick_params(pad=-2)
     ax.set_title("(a) vessel and UAV trajectories")
     # Below both panels: inside the 3-D panel, with ten or more solvers, it covered trajectories.
-    handles, labels = ax.get_legend_handles_labels()
-    fig.legend(handles, labels, fontsize=5, loc="upper center", bbox_to_anchor=(0.5, 0.02),
-               ncol=min(6, len(labels)))
+    _figure_legend(fig, ax, max_columns=6, below=True, fontsize=5)
     b = fig.add_subplot(gs[1])
     north, east = ground_track_km(reference, earth_radius_m)
     points = b.scatter(east, north, c=reference.satellite_elevation_deg, s=6, cmap="plasma")
@@ -963,8 +969,7 @@ def multi_uav_figure(study: Study, seed=None):
         ax.set_xlabel("east $y$ (m)")
     for row in axes:
         row[0].set_ylabel("north $x$ (m)")
-    handles, labels = axes[0][0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=len(labels), bbox_to_anchor=(0.5, 1.0))
+    _figure_legend(fig, axes[0][0])
     fig.tight_layout()
     return fig
 
