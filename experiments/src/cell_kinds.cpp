@@ -275,9 +275,12 @@ CellResult run_cell(const Cell& cell) {
         fmt::format("cell kind '{}' is not built: {}", kind.name, kind.unavailable));
   CellResult result = kind.run(cell);
   // The reference point of the report's hypervolume shares (0 bit/s/Hz, this f2): 10 % above the
-  // energy per slot of hovering (Eq. 11 at V = 0), the cost of a UAV that does nothing useful.
+  // energy per slot of hovering (Eq. 11 at V = 0), the cost of UAVs that do nothing useful. f2
+  // sums the UAVs' energies, so with several UAVs the reference is that of all of them hovering;
+  // one UAV's would lie below every multi-UAV point and give every run a hypervolume of 0.
   result.metrics["hv_reference_f2_energy_j"] =
-      1.1 * propulsion_power_w(cell.scenario.propulsion, 0.0) * cell.scenario.time.slot_s;
+      1.1 * static_cast<double>(cell.scenario.uavs.size()) *
+      propulsion_power_w(cell.scenario.propulsion, 0.0) * cell.scenario.time.slot_s;
   return result;
 }
 

@@ -340,8 +340,8 @@ class ExperimentReport {
         "the run's played episode (offline: the knee of its played front). A run is feasible when "
         "its front has a point that meets the one feasibility rule (docs/model.md): region, speed, "
         "C4 and C5 in every slot and C6/C7 violated in at most a share α of the slots. HV share: "
-        "the run's hypervolume of feasible points against (0 bit/s/Hz, 1.1 × the hover energy "
-        "per slot) divided by that of the clairvoyant front on the same realisation (the "
+        "the run's hypervolume of feasible points against (0 bit/s/Hz, 1.1 × the UAVs' hover "
+        "energy per slot) divided by that of the clairvoyant front on the same realisation (the "
         "non-dominated union of every clairvoyant offline run's feasible points; hv_share.csv per "
         "run); a run without a feasible point has share 0. Budget: training steps of a learner, "
         "problem evaluations of an offline solver.\n\n";

@@ -156,3 +156,21 @@ TEST_CASE("the report shares every run's hypervolume against the clairvoyant fro
   CHECK_THAT(md, Catch::Contains("| mopso[mode=clairvoyant] | offline, clairvoyant | 1 |"));
   CHECK_THAT(md, !Catch::Contains("No HV share"));
 }
+
+TEST_CASE("the hypervolume reference lies 10 % above all the UAVs hovering, for one UAV or two",
+          "[rows][report]") {
+  // f2 sums the UAVs' energies (appendix A), so the reference point must grow with their number:
+  // with one UAV's hover energy every two-UAV point would lie beyond it.
+  for (const int uavs : {1, 2}) {
+    std::string text = "name = \"ref\"\nseeds = [3]\n";
+    for (int k = 0; k < uavs; ++k) text += "[[scenario.uav]]\nrandom_start = true\n";
+    text += "[[solver]]\nkind = \"policy\"\nname = \"hover\"\n";
+    const auto cells = expand_cells(parse_study(text, "ref.toml", StudyVariant::full));
+    REQUIRE(cells.size() == 1);
+    REQUIRE(cells[0].scenario.uavs.size() == static_cast<std::size_t>(uavs));
+    const CellResult cell = run_cell(cells[0]);
+    const double hover_f2_j = cell.metrics.at("f2_energy_j");
+    CHECK(hover_f2_j == Approx(uavs * 168.48).epsilon(1e-3));
+    CHECK(cell.metrics.at("hv_reference_f2_energy_j") == Approx(1.1 * hover_f2_j).epsilon(1e-6));
+  }
+}
