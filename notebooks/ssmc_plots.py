@@ -936,9 +936,12 @@ def multi_uav_figure(study: Study, seed=None):
     if runs.empty:
         return None
     seed = seed if seed is not None else int(runs.seed.min())
-    solvers = [s for s in study.solvers() if s in set(runs.solver)]
-    solvers = [s for s in solvers if study.trajectory(
+    ran = [s for s in study.solvers() if s in set(runs[runs.seed == seed].solver)]
+    # An offline run without a feasible point plays no episode, so it stores no trajectory: it is
+    # named below the panels rather than left out silently.
+    solvers = [s for s in ran if study.trajectory(
         runs[(runs.solver == s) & (runs.seed == seed)].run_key.iloc[0]) is not None]
+    undrawn = [s for s in ran if s not in solvers]
     if not solvers:
         return None
     n = len(solvers)
@@ -971,6 +974,9 @@ def multi_uav_figure(study: Study, seed=None):
         row[0].set_ylabel("north $x$ (m)")
     _figure_legend(fig, axes[0][0])
     fig.tight_layout()
+    if undrawn:
+        fig.text(0.5, 0.0, f"No feasible point on seed {seed}, so no trajectory: " + ", ".join(undrawn),
+                 ha="center", va="top", fontsize=6.5, color="#444444")
     return fig
 
 
