@@ -937,11 +937,12 @@ def multi_uav_figure(study: Study, seed=None):
         return None
     seed = seed if seed is not None else int(runs.seed.min())
     ran = [s for s in study.solvers() if s in set(runs[runs.seed == seed].solver)]
+    trajectories = {s: study.trajectory(runs[(runs.solver == s) & (runs.seed == seed)].run_key.iloc[0])
+                    for s in ran}
     # An offline run without a feasible point plays no episode, so it stores no trajectory: it is
     # named below the panels rather than left out silently.
-    solvers = [s for s in ran if study.trajectory(
-        runs[(runs.solver == s) & (runs.seed == seed)].run_key.iloc[0]) is not None]
-    undrawn = [s for s in ran if s not in solvers]
+    solvers = [s for s in ran if trajectories[s] is not None]
+    undrawn = [s for s in ran if trajectories[s] is None]
     if not solvers:
         return None
     n = len(solvers)
@@ -952,7 +953,7 @@ def multi_uav_figure(study: Study, seed=None):
     markers = ["o", "s", "^", "D"]
     for k, solver in enumerate(solvers):
         ax = axes[k // cols][k % cols]
-        t = study.trajectory(runs[(runs.solver == solver) & (runs.seed == seed)].run_key.iloc[0])
+        t = trajectories[solver]
         for who, shades in (("alice", VESSEL_COLOURS["alice"]), ("eve", VESSEL_COLOURS["eve"])):
             for v in range(_count(t.columns, who)):
                 ax.plot(t[f"{who}{v}_y_m"], t[f"{who}{v}_x_m"], color=shades[v % len(shades)],
