@@ -53,6 +53,7 @@ function(ssmc_add_test_executable name)
   endif()
 endfunction()
 
+add_subdirectory(support)
 foreach(area core pareto solvers drl experiments notebooks scripts python package)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
