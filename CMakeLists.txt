@@ -37,6 +37,7 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+include(cmake/SsmcLibrary.cmake)
 add_subdirectory(lib)
 add_subdirectory(pareto)
 add_subdirectory(solvers)

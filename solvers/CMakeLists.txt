@@ -32,26 +32,11 @@ set(ssmc_solvers_sources
   src/clairvoyant_front.cpp
   src/ssmcmop_setup.cpp
   src/offline_mode.cpp)
-add_library(ssmc_solvers ${ssmc_solvers_sources})
-add_library(ssmc::solvers ALIAS ssmc_solvers)
-target_include_directories(ssmc_solvers PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-                                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(ssmc_solvers
+ssmc_add_library(solvers SOURCES ${ssmc_solvers_sources}
   PUBLIC ssmc::core ssmc::pareto
-  PRIVATE ${ssmc_nlopt_target} Pagmo::pagmo PkgConfig::IPOPT fmt::fmt ssmc_warnings)
-set_target_properties(ssmc_solvers PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  PRIVATE ${ssmc_nlopt_target} Pagmo::pagmo PkgConfig::IPOPT fmt::fmt)
 find_package(OpenMP COMPONENTS CXX)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(ssmc_solvers PRIVATE OpenMP::OpenMP_CXX)
   target_compile_definitions(ssmc_solvers PRIVATE SSMC_SOLVERS_WITH_OPENMP=1)
 endif()
-set_target_properties(ssmc_solvers PROPERTIES EXPORT_NAME solvers)  # the CMake package
-install(TARGETS ssmc_solvers EXPORT ssmcTargets)
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-
-# The `ssmc solve` and `ssmc bound` subcommands (linked into the ssmc program by experiments/).
-add_library(ssmc_solvers_cli src/cli.cpp)
-add_library(ssmc::solvers_cli ALIAS ssmc_solvers_cli)
-target_link_libraries(ssmc_solvers_cli PUBLIC ssmc::solvers CLI11::CLI11
-  PRIVATE ssmc::pareto fmt::fmt ssmc_warnings)
-set_target_properties(ssmc_solvers_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)

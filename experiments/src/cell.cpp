@@ -85,7 +85,6 @@ Cell make_cell(const std::string& experiment, const Scenario& scenario,
                const std::string& kind_name, const std::string& name, const nlohmann::json& options,
                std::uint64_t seed) {
   const CellKind& kind = find_cell_kind(kind_name);
-  if (!kind.program.empty()) throw KindInOtherProgram(kind.name, kind.program);
   if (!kind.unavailable.empty())
     throw std::invalid_argument(
         fmt::format("cell kind '{}' is not built: {}", kind.name, kind.unavailable));
@@ -127,7 +126,6 @@ std::vector<Cell> expand_cells(const Study& study, std::vector<std::string>* ski
   std::vector<Variant> variants;
   for (const auto& spec : study.solvers) {
     const CellKind& kind = find_cell_kind(spec.kind);
-    if (!kind.program.empty()) throw KindInOtherProgram(kind.name, kind.program);
     if (!kind.unavailable.empty()) {
       if (skipped)
         skipped->push_back(fmt::format("{}: solver '{}' left out: cell kind '{}' is not built ({})",

@@ -84,7 +84,7 @@ std::vector<CellKind> make_registry() {
   std::vector<CellKind> kinds;
   kinds.push_back({"policy", "scripted policy on the environment, played on the cell's seed",
                    detail::option_specs<PolicyCellOptions>(), "", [] { return policy_names(); },
-                   run_policy_cell, check_policy_cell, "",
+                   run_policy_cell, check_policy_cell,
                    [] { return detail::option_table<PolicyCellOptions>(); }});
   kinds.push_back({"reference",
                    "reference secrecy rates (the paper's baselines i and ii): optimal, non_uav",
@@ -102,7 +102,7 @@ std::vector<CellKind> make_registry() {
   // of the kind are those of the solver registry.
   kinds.push_back({"offline", offline_description, detail::offline_option_specs(), "",
                    detail::offline_solver_names, detail::run_offline_cell,
-                   detail::check_offline_cell, "", detail::offline_option_tables});
+                   detail::check_offline_cell, detail::offline_option_tables});
 #else
   kinds.push_back({"offline", offline_description, {}, "built without ssmc::solvers", {}, {}});
 #endif
@@ -114,17 +114,16 @@ std::vector<CellKind> make_registry() {
       "then played on the cell's seed";
 #if SSMC_EXPERIMENTS_WITH_DRL
   kinds.push_back({"drl", drl_description, drl_options, "", detail::drl_algorithm_names,
-                   detail::run_drl_cell, detail::check_drl_cell, "",
-                   detail::drl_agent_option_tables});
+                   detail::run_drl_cell, detail::check_drl_cell, detail::drl_agent_option_tables});
 #elif defined(SSMC_EXPERIMENTS_DRL_PROGRAM)
+  // The program of the same build that has the kind runs the studies and commands that need it
+  // (experiments/app/launcher.hpp), so a cell of it never reaches this one.
   kinds.push_back({"drl",
                    drl_description,
                    drl_options,
                    "in the program " SSMC_EXPERIMENTS_DRL_PROGRAM ", which links LibTorch",
                    {},
-                   {},
-                   {},
-                   SSMC_EXPERIMENTS_DRL_PROGRAM});
+                   {}});
 #else
   kinds.push_back(
       {"drl", drl_description, drl_options, "built without ssmc::drl (LibTorch)", {}, {}});
@@ -216,7 +215,6 @@ const char* type_name(OptionType type) {
 }
 
 std::string kind_reference(const CellKind& kind) {
-  if (!kind.program.empty()) throw KindInOtherProgram(kind.name, kind.program);
   std::string out = fmt::format("## `{}`\n\n{}.\n\n", kind.name, kind.description);
   if (!kind.unavailable.empty()) return out + fmt::format("Not built: {}.\n", kind.unavailable);
   if (kind.names) out += fmt::format("Names: {}.\n\n", fmt::join(kind.names(), ", "));
@@ -269,7 +267,6 @@ const CellKind& find_cell_kind(std::string_view name) {
 
 CellResult run_cell(const Cell& cell) {
   const CellKind& kind = find_cell_kind(cell.kind);
-  if (!kind.program.empty()) throw KindInOtherProgram(kind.name, kind.program);
   if (!kind.run)
     throw std::invalid_argument(
         fmt::format("cell kind '{}' is not built: {}", kind.name, kind.unavailable));

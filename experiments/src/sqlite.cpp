@@ -1,4 +1,4 @@
-#include "ssmc/experiments/detail/sqlite.hpp"
+#include "ssmc/experiments/sqlite.hpp"
 
 #include <sys/stat.h>
 

@@ -6,7 +6,7 @@ if(TARGET ssmc::solvers)
   target_link_libraries(ssmc_experiments_tests PRIVATE ssmc::solvers)
 endif()
 if(TARGET ssmc::drl)
-  target_sources(ssmc_experiments_tests PRIVATE test_drl_cell.cpp)
+  target_sources(ssmc_experiments_tests PRIVATE test_drl_cell.cpp test_mpi_learner.cpp)
   find_package(SQLite3 REQUIRED)
   # ssmc::drl for the agent's declaration (test_drl_cell.cpp compares the cell's shortcuts to it).
   target_link_libraries(ssmc_experiments_tests PRIVATE SQLite::SQLite3 ssmc::drl)

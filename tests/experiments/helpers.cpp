@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "ssmc/experiments/detail/sqlite.hpp"
+#include "ssmc/experiments/sqlite.hpp"
 
 namespace ssmc::experiments::testing {
 
@@ -69,6 +69,16 @@ int wait_for(int pid) {
 
 int run(const std::vector<std::string>& args, const fs::path& log) {
   return wait_for(spawn(args, log));
+}
+
+std::vector<std::string> mpirun(int ranks, const std::vector<std::string>& command) {
+  std::vector<std::string> args{SSMC_MPIRUN};
+  if (::geteuid() == 0) args.push_back("--allow-run-as-root");
+  for (const std::string& a :
+       {std::string("--oversubscribe"), std::string("-np"), std::to_string(ranks)})
+    args.push_back(a);
+  args.insert(args.end(), command.begin(), command.end());
+  return args;
 }
 
 std::string canonical_dump(const fs::path& database) {

@@ -29,6 +29,9 @@ int spawn(const std::vector<std::string>& args, const std::filesystem::path& log
 // Waits for the child; returns its exit code, or 128 + signal when a signal ended it.
 int wait_for(int pid);
 int run(const std::vector<std::string>& args, const std::filesystem::path& log);
+// `mpirun --oversubscribe -np RANKS COMMAND...` as docs/experiments.md gives it, with
+// --allow-run-as-root when the test runs as root.
+std::vector<std::string> mpirun(int ranks, const std::vector<std::string>& command);
 
 // Every table's content in key order, one line per row, without timings (wall_s, started_at,
 // finished_at, registered_at, created_at, latency_* and train_s metrics), host and worker.

@@ -109,11 +109,8 @@ TEST_CASE("mpirun -np 2: rank 0 owns the database, both ranks run cells", "[swee
   const std::string text = small_study("mpi", 2, false);
   write_text(dir / "study.toml", text);
   const auto db = dir / "r.db";
-  std::vector<std::string> command{SSMC_MPIRUN, "-np", "2", "--oversubscribe"};
-  if (::geteuid() == 0) command.push_back("--allow-run-as-root");
-  for (const auto& a : {program, std::string("sweep"), (dir / "study.toml").string(),
-                        std::string("--db"), db.string()})
-    command.push_back(a);
+  const auto command =
+      mpirun(2, {program, "sweep", (dir / "study.toml").string(), "--db", db.string()});
   const int rc = run(command, dir / "mpi.log");
   const std::string log = read_bytes(dir / "mpi.log");
   INFO(log);

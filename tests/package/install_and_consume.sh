@@ -11,6 +11,14 @@ test -f "$work/prefix/lib/cmake/ssmc/ssmcConfig.cmake"
 test -f "$work/prefix/lib/cmake/ssmc/ssmcConfigVersion.cmake"
 test -x "$work/prefix/bin/ssmc"
 test -f "$work/prefix/include/ssmc/env/ssmc_env.hpp"
+# Each library's detail/ headers are its own, and the test problems are the tests': neither is
+# installed, and no installed header includes a header that is not.
+fail() { echo "package: $*" >&2; exit 1; }
+detail="$(find "$work/prefix/include" -path '*/detail/*')"
+[ -z "$detail" ] || fail "detail headers installed: $detail"
+[ ! -e "$work/prefix/include/ssmc/problem/test_problems.hpp" ] || fail "the test problems are installed"
+includes_detail="$(grep -rl '#include "ssmc/.*detail/' "$work/prefix/include" || true)"
+[ -z "$includes_detail" ] || fail "installed headers include detail headers: $includes_detail"
 "$cmake" -S "$consumer" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" \
   -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=Release >"$work/configure.log"
 "$cmake" --build "$work/build" -j1 >"$work/build.log"

@@ -5,8 +5,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "ssmc/pareto/cli.hpp"
+#include "commands.hpp"
 #include "ssmc/pareto/front.hpp"
+#include "ssmc/pareto/point_files.hpp"
 
 using namespace ssmc::pareto;
 
@@ -14,7 +15,7 @@ namespace {
 std::string run_cli(const std::string& command_line) {
   CLI::App app("ssmc");
   std::ostringstream out;
-  add_cli(app, out);
+  ssmc::cli::add_pareto_commands(app, out);
   app.parse(command_line, false);
   return out.str();
 }

@@ -48,10 +48,6 @@ struct CellKind {
   // Optional: throws std::invalid_argument for options the kind cannot run, so expand_cells
   // refuses them before the first cell starts (empty: the options are read when a cell runs).
   std::function<void(const Cell&)> check = {};
-  // Where the kind is not built here but in another program of the same build (`ssmc-drl` has
-  // the drl kind that `ssmc` leaves out): its name. A cell or study that needs the kind then
-  // throws KindInOtherProgram instead of skipping it.
-  std::string program = {};
   // Optional: Markdown tables of the options the kind declares with describe() (their defaults
   // and ranges; offline: the solver's and each algorithm's, drl: the agent's), printed by
   // `ssmc options` after the option list.
@@ -62,19 +58,9 @@ struct CellKind {
   std::vector<std::string> option_names() const;
 };
 
-// The work needs a cell kind that another program of this build has: the program should hand the
-// command line over to `program` (experiments/app/main.cpp does).
-struct KindInOtherProgram : std::runtime_error {
-  KindInOtherProgram(const std::string& kind, std::string program_name)
-      : std::runtime_error("cell kind '" + kind + "' is in the program " + program_name),
-        program(std::move(program_name)) {}
-  std::string program;
-};
-
 const std::vector<CellKind>& cell_kinds();
 // `ssmc options`: for each kind (or the one named), its description, its options and the tables
 // of declared fields, as Markdown generated from the declarations (docs/options.md is this text).
-// Throws KindInOtherProgram for a kind built into the other program, before anything is printed.
 std::string options_reference(std::string_view kind = {});
 // Throws std::invalid_argument listing the known kinds.
 const CellKind& find_cell_kind(std::string_view name);

@@ -16,7 +16,7 @@
 
 #include "ssmc/experiments/cell.hpp"
 #include "ssmc/experiments/cell_result.hpp"
-#include "ssmc/experiments/detail/sqlite.hpp"
+#include "ssmc/experiments/sqlite.hpp"
 #include "ssmc/experiments/study.hpp"
 #include "ssmc/pareto/front.hpp"
 

@@ -1,6 +1,8 @@
 #pragma once
 // A thin RAII layer over the SQLite C API: one connection, prepared statements, and errors as
-// exceptions that carry SQLite's own message. Private to the result store.
+// exceptions that carry SQLite's own message. The result store's: it is installed (not under
+// detail/) only because ResultStore holds a Connection and hands it to raw queries
+// (ResultStore::connection()); its namespace says it is no API of its own.
 #include <sqlite3.h>
 
 #include <cstdint>

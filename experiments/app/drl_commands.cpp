@@ -1,5 +1,8 @@
-#include "ssmc/drl/cli.hpp"
-
+// `ssmc train` and `ssmc bench inference` on ssmc::drl (commands.hpp):
+//   ssmc train --algo transsac|sac|td3|ddpg|ppo [--env ssmc|pendulum] [--scenario F] --steps N
+//              --seed S --out DIR [--resume] [--weight tau1 | --weight-conditioned] [--set k=v]...
+//   ssmc bench inference --checkpoint DIR [--decisions N]        (decision latency, one thread)
+// (`ssmc evaluate` of a checkpoint is a cell of the experiments' registry.)
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -11,6 +14,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "commands.hpp"
 #include "ssmc/drl/agent_config.hpp"
 #include "ssmc/drl/checkpoint.hpp"
 #include "ssmc/drl/factory.hpp"
@@ -19,8 +23,9 @@
 #include "ssmc/drl/trainer.hpp"
 #include "ssmc/scenario.hpp"
 
-namespace ssmc::drl {
+namespace ssmc::cli {
 
+using namespace ssmc::drl;
 namespace fs = std::filesystem;
 
 namespace {
@@ -156,7 +161,7 @@ void run_bench_inference(const std::string& checkpoint, std::size_t decisions) {
 
 }  // namespace
 
-void add_cli(CLI::App& app) {
+void add_drl_commands(CLI::App& app) {
   auto args = std::make_shared<TrainArguments>();
   CLI::App* train_cmd = app.add_subcommand("train", "train a deep-RL agent");
   train_cmd->add_option("--algo", args->algorithm, "transsac, sac, td3, ddpg or ppo")->required();
@@ -204,4 +209,4 @@ void add_cli(CLI::App& app) {
   inf->callback([inference] { run_bench_inference(inference->first, inference->second); });
 }
 
-}  // namespace ssmc::drl
+}  // namespace ssmc::cli

@@ -1,21 +1,17 @@
-#include "ssmc/pareto/cli.hpp"
+#include "ssmc/pareto/point_files.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <iostream>
-#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
-#include "ssmc/pareto/compare.hpp"
 #include "ssmc/pareto/detail/atomic_file.hpp"
 #include "ssmc/pareto/detail/csv.hpp"
 #include "ssmc/pareto/front.hpp"
 #include "ssmc/pareto/front_points.hpp"
 #include "ssmc/pareto/hypervolume.hpp"
-#include "ssmc/pareto/runs.hpp"
 
 namespace ssmc::pareto {
 
@@ -87,18 +83,6 @@ PointSet minimised_front_points(std::string_view text, const std::string& source
       });
   return points;
 }
-
-struct HvArgs {
-  std::vector<double> reference;
-  std::string file;
-};
-
-struct CompareArgs {
-  std::vector<std::string> files;
-  std::string out;
-  std::vector<double> reference;
-  double offset = 0.1;
-};
 
 }  // namespace
 
@@ -187,50 +171,8 @@ double hypervolume_of_file(const std::filesystem::path& path,
   }
 }
 
-void add_cli(CLI::App& app) {
-  add_cli(app, std::cout);
-}
-
-void add_cli(CLI::App& app, std::ostream& out) {
-  CLI::App* pareto = app.add_subcommand("pareto", "Pareto fronts: hypervolume and comparisons");
-  pareto->require_subcommand(1);
-
-  auto hv_args = std::make_shared<HvArgs>();
-  CLI::App* hv = pareto->add_subcommand(
-      "hv", "Hypervolume of the points in FILE (front format, or plain minimised rows)");
-  hv->add_option("--ref", hv_args->reference,
-                 "Reference point R1,R2,... (front format: natural units and directions)")
-      ->required()
-      ->delimiter(',');
-  hv->add_option("file", hv_args->file, "Points file")->required()->check(CLI::ExistingFile);
-  hv->callback([hv_args, &out] {
-    out << detail::format_double(hypervolume_of_file(hv_args->file, hv_args->reference)) << '\n';
-  });
-
-  auto cmp_args = std::make_shared<CompareArgs>();
-  CLI::App* cmp = pareto->add_subcommand(
-      "compare", "Compare solvers across seeds: HV median [IQR], IGD+, rank, p-value, A12");
-  cmp->add_option("files", cmp_args->files, "Front-format CSV files")
-      ->required()
-      ->check(CLI::ExistingFile);
-  cmp->add_option("--out", cmp_args->out, "Directory for table.csv, table.json, table.md");
-  cmp->add_option("--ref", cmp_args->reference,
-                  "User reference point (natural units); default: union nadir + offset")
-      ->delimiter(',');
-  cmp->add_option("--offset", cmp_args->offset,
-                  "Offset added to the normalised union nadir (default 0.1)");
-  cmp->callback([cmp_args, &out] {
-    const std::vector<std::filesystem::path> files(cmp_args->files.begin(), cmp_args->files.end());
-    CompareOptions options;
-    options.reference = cmp_args->reference.empty() ? ReferencePolicy::union_nadir(cmp_args->offset)
-                                                    : ReferencePolicy::user(cmp_args->reference);
-    const Comparison comparison = compare(read_runs(files), options);
-    out << format_comparison_text(comparison);
-    if (!cmp_args->out.empty()) {
-      write_comparison(comparison, cmp_args->out);
-      out << "wrote " << cmp_args->out << "/{table.csv,table.json,table.md,runs.csv}\n";
-    }
-  });
+std::string format_value(double value) {
+  return detail::format_double(value);
 }
 
 }  // namespace ssmc::pareto

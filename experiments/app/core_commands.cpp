@@ -1,9 +1,9 @@
-#include "core_cli.hpp"
-
+// `ssmc scenario defaults|check` and `ssmc simulate` on ssmc::core (commands.hpp).
 #include <fmt/format.h>
 
 #include <iostream>
 
+#include "commands.hpp"
 #include "ssmc/policies.hpp"
 #include "ssmc/reference_rates.hpp"
 #include "ssmc/scenario.hpp"
@@ -11,7 +11,7 @@
 
 namespace ssmc::cli {
 
-void add_core_cli(CLI::App& app) {
+void add_core_commands(CLI::App& app) {
   auto* scenario = app.add_subcommand("scenario", "Write or check a scenario file");
   scenario->require_subcommand(1);
   auto* defaults =

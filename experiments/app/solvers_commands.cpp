@@ -1,10 +1,12 @@
-#include "ssmc/solvers/cli.hpp"
-
+// `ssmc bound` on ssmc::solvers (commands.hpp): the theoretical optimum and the non-UAV secrecy
+// rates per slot and their means, and optionally the clairvoyant front into DIR/front.csv.
 #include <fmt/core.h>
+
 #include <cmath>
 #include <filesystem>
 #include <string>
 
+#include "commands.hpp"
 #include "ssmc/reference_rates.hpp"
 #include "ssmc/scenario.hpp"
 #include "ssmc/solvers/clairvoyant_front.hpp"
@@ -12,7 +14,9 @@
 #include "ssmc/solvers/registry.hpp"
 #include "ssmc/solvers/ssmcmop_setup.hpp"
 
-namespace ssmc::solvers {
+namespace ssmc::cli {
+
+using namespace ssmc::solvers;
 
 namespace {
 
@@ -44,7 +48,7 @@ void print_and_write(const std::filesystem::path& dir, const SolverResult& resul
 
 }  // namespace
 
-void add_cli(CLI::App& app) {
+void add_solvers_commands(CLI::App& app) {
   auto* bound_command = app.add_subcommand(
       "bound", "Print the theoretical optimum and non-UAV secrecy rates of one realisation");
   static std::string bound_scenario_file, clairvoyant_dir;
@@ -75,4 +79,4 @@ void add_cli(CLI::App& app) {
   });
 }
 
-}  // namespace ssmc::solvers
+}  // namespace ssmc::cli

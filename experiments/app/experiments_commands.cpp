@@ -1,14 +1,19 @@
-#include "ssmc/experiments/cli.hpp"
-
+// `ssmc solve|evaluate|sweep|options|report` on ssmc::experiments (commands.hpp): `sweep` runs a
+// study into a result database (resumable, local threads or MPI ranks; --status shows progress),
+// `report` writes tables and CSV from a database.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <cmath>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
+#include "commands.hpp"
+#include "launcher.hpp"
 #include "ssmc/atomic_file.hpp"
 #include "ssmc/experiments/cell.hpp"
 #include "ssmc/experiments/cell_kinds.hpp"
@@ -22,7 +27,10 @@
 #include "ssmc/pareto/front.hpp"
 #include "ssmc/scenario.hpp"
 
-namespace ssmc::experiments {
+namespace ssmc::cli {
+
+using namespace ssmc::experiments;
+
 namespace {
 
 struct SweepArguments {
@@ -52,7 +60,7 @@ void print_status(const SweepArguments& a) {
     const Study study = load_study(a.study_file, chosen_variant(a));
     SweepOptions selection;
     selection.only = parse_cell_filter(a.only, "--only");
-    const auto cells = detail::cells_to_sweep(study, selection).cells;
+    const auto cells = experiments::detail::cells_to_sweep(study, selection).cells;
     const auto done = store.done_keys(study.experiment());
     std::size_t finished = 0;
     for (const auto& c : cells) finished += done.count(c.key);
@@ -66,6 +74,22 @@ void print_status(const SweepArguments& a) {
   for (const auto& s : status)
     std::cout << fmt::format("{}: {} of {} cells done, {} failed (retried by the next sweep)\n",
                              s.experiment, s.done, s.run_count, s.failed);
+}
+
+// Whether the sweep needs the drl cell kind: its study has a solver of that kind (whatever --only
+// selects, as the cells are expanded before they are selected). A study that cannot be read is
+// left to the sweep, which says why, except under MPI: a rank may lack the study file that rank
+// 0 sends to every rank, and the deep-RL program runs every study.
+bool sweep_needs_deep_rl(const SweepArguments& a) {
+  if (a.study_file.empty()) return false;
+  std::optional<Study> study;
+  try {
+    study = load_study(a.study_file, chosen_variant(a));
+  } catch (const std::exception&) {
+    return a.mpi || launched_under_mpi();
+  }
+  return std::any_of(study->solvers.begin(), study->solvers.end(),
+                     [](const SolverSpec& s) { return s.kind == "drl"; });
 }
 
 void run_sweep_command(const SweepArguments& a) {
@@ -196,7 +220,7 @@ std::string offline_solver_names() {
 
 }  // namespace
 
-void add_cli(CLI::App& app) {
+void add_experiments_commands(CLI::App& app, const Launcher& launcher) {
   if (find_cell_kind("offline").unavailable.empty()) {
     auto solve = std::make_shared<SolveArguments>();
     CLI::App* cmd = app.add_subcommand(
@@ -252,7 +276,10 @@ void add_cli(CLI::App& app) {
   eval_cmd->add_option("--out", eval->out, "output folder (front.csv)")->required();
   eval_cmd->add_flag("--trajectories", eval->trajectories,
                      "also write trajectory_K.csv of each evaluation episode (ssmc)");
-  eval_cmd->callback([eval] { run_evaluate_command(*eval); });
+  eval_cmd->callback([eval, &launcher] {
+    if (launcher.hands_over() && !eval->request.checkpoint.empty()) launcher.hand_over();
+    run_evaluate_command(*eval);
+  });
 
   auto args = std::make_shared<SweepArguments>();
   CLI::App* sweep = app.add_subcommand(
@@ -275,7 +302,10 @@ void add_cli(CLI::App& app) {
                     "Run (or show --status of) only the cells with key=v1,v2 (repeatable, all must "
                     "hold): keys solver, kind, name, seed, a grid key such as "
                     "jamming.alice_cancels, or a solver option such as mode");
-  sweep->callback([args] { run_sweep_command(*args); });
+  sweep->callback([args, &launcher] {
+    if (launcher.hands_over() && sweep_needs_deep_rl(*args)) launcher.hand_over();
+    run_sweep_command(*args);
+  });
 
   auto kind = std::make_shared<std::string>();
   CLI::App* options = app.add_subcommand(
@@ -283,7 +313,11 @@ void add_cli(CLI::App& app) {
       "Every option of every cell kind (solvers, learners, policies) with its type, "
       "default, range and meaning, as Markdown (docs/options.md)");
   options->add_option("kind", *kind, "Only this cell kind: policy, reference, offline, drl");
-  options->callback([=] { std::cout << options_reference(*kind); });
+  options->callback([kind, &launcher] {
+    // Every kind's listing includes the drl kind's, whose agent tables only the deep-RL part has.
+    if (launcher.hands_over() && (kind->empty() || *kind == "drl")) launcher.hand_over();
+    std::cout << options_reference(*kind);
+  });
 
   auto report_db = std::make_shared<std::string>();
   auto report_out = std::make_shared<std::string>("report");
@@ -302,4 +336,4 @@ void add_cli(CLI::App& app) {
   });
 }
 
-}  // namespace ssmc::experiments
+}  // namespace ssmc::cli
