@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "ssmc/episode.hpp"
 #include "ssmc/policies.hpp"
 #include "ssmc/reference_rates.hpp"
 #include "ssmc/scenario.hpp"

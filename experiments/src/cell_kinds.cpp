@@ -11,6 +11,7 @@
 #include <type_traits>
 #include <variant>
 
+#include "ssmc/episode.hpp"
 #include "ssmc/experiments/detail/cell_options.hpp"
 #include "ssmc/experiments/detail/drl_cell_options.hpp"
 #include "ssmc/experiments/detail/episode_metrics.hpp"

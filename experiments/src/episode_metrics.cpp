@@ -8,7 +8,7 @@
 
 #include "ssmc/evaluation_seeds.hpp"
 #include "ssmc/feasibility.hpp"
-#include "ssmc/pareto/played_point.hpp"
+#include "ssmc/played_point.hpp"
 #include "ssmc/trajectory_io.hpp"
 
 namespace ssmc::experiments::detail {
@@ -47,8 +47,8 @@ CellResult episode_result(const EpisodeResult& episode, const ReferenceRates& re
   r.metrics["hard_violation_slots"] = static_cast<double>(verdict.counts.hard_violation_slots);
   r.metrics["feasible"] = verdict.feasible ? 1.0 : 0.0;
   pareto::Front front = pareto::make_ssmc_front();
-  front.points.push_back(
-      pareto::played_front_point({&episode, 1}, cell.scenario, cell.solver, cell.seed));
+  front.points.push_back(played_front_point<pareto::FrontPoint>(
+      {&episode, 1}, cell.scenario, cell.scenario_hash, cell.solver, cell.seed));
   r.front = std::move(front);
   r.trajectory_csv = trajectory_csv(episode, reference);
   return r;
@@ -78,8 +78,8 @@ CellResult played_result(std::span<const EpisodeResult> episodes, const Cell& ce
     out += static_cast<double>(e.out_of_region_slots);
     r.episode_trajectories_csv.push_back(trajectory_csv(e, reference_rates(cell.scenario, e.seed)));
   }
-  pareto::FrontPoint row =
-      pareto::played_front_point(episodes, cell.scenario, cell.solver, cell.seed);
+  pareto::FrontPoint row = played_front_point<pareto::FrontPoint>(
+      episodes, cell.scenario, cell.scenario_hash, cell.solver, cell.seed);
   const Feasibility verdict = episodes_feasibility(episodes, cell.scenario);
   r.metrics["f1_secrecy_bps_hz"] = row.objectives[0];
   r.metrics["f2_energy_j"] = row.objectives[1];

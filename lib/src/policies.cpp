@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "ssmc/problem/ssmcmop.hpp"
+#include "ssmc/power_bound.hpp"
 #include "ssmc/uav_energy.hpp"
 #include "ssmc/uav_power.hpp"
 #include "ssmc/units.hpp"
@@ -92,24 +92,6 @@ double expected_penalty_factor(const env::SsmcEnv& env, const U2vDeviation& dev,
                               jamming_dbm(r.eve_position(v, k), c.uav_gain * c.eve_jamming_gain));
   return (1.0 - (1.0 - s.reward.c6_penalty) * (1.0 - ok6)) *
          (1.0 - (1.0 - s.reward.c7_penalty) * (1.0 - ok7));
-}
-
-// Unclipped version of expected_power_bound_dbm: may fall below P_min.
-double raw_power_bound_dbm(const env::SsmcEnv& env, std::size_t uav,
-                           const Eigen::Vector3d& position, double backoff_db) {
-  const Scenario& s = env.scenario();
-  const Realisation& r = env.realisation();
-  const std::size_t k = env.slot();
-  double bound = s.uav.power_max_dbm;
-  const double limit = s.radio.interference_limit_dbm - backoff_db - s.uav.antenna_gain_dbi;
-  for (std::size_t v = 0; v < r.alice_track.size(); ++v)
-    bound = std::min(bound, limit - units::linear_to_db(expected_u2v_gain(
-                                        s, (position - r.alice_position(v, k)).norm())));
-  for (std::size_t v = 0; v < r.eve_track.size(); ++v)
-    bound = std::min(bound, limit - s.radio.eve_jamming_gain_dbi -
-                                units::linear_to_db(expected_u2v_gain(
-                                    s, (position - r.eve_position(v, k)).norm())));
-  return bound;
 }
 
 class HoverPolicy : public Policy {
@@ -270,11 +252,19 @@ double chance_backoff_db(const U2vChannelParameters& channel, double violation_p
          dev.std_db * boost::math::quantile(boost::math::complement(normal, violation_probability));
 }
 
-double expected_power_bound_dbm(const env::SsmcEnv& env, std::size_t uav,
+double expected_power_bound_dbm(const env::SsmcEnv& env, std::size_t /*uav*/,
                                 const Eigen::Vector3d& position, double backoff_db) {
   const Scenario& s = env.scenario();
-  return std::clamp(raw_power_bound_dbm(env, uav, position, backoff_db), s.uav.power_min_dbm,
-                    s.uav.power_max_dbm);
+  const Realisation& r = env.realisation();
+  const std::size_t k = env.slot();
+  // The expected gain is the same whichever UAV transmits.
+  const double bound = interference_power_bound_dbm(
+      s, r.alice_track.size(), r.eve_track.size(), backoff_db, [&](Victim victim, std::size_t v) {
+        const Eigen::Vector3d vessel =
+            victim == Victim::alice ? r.alice_position(v, k) : r.eve_position(v, k);
+        return expected_u2v_gain(s, (position - vessel).norm());
+      });
+  return std::clamp(bound, s.uav.power_min_dbm, s.uav.power_max_dbm);
 }
 
 std::vector<std::string> policy_names() {
@@ -298,48 +288,6 @@ std::unique_ptr<Policy> make_policy(std::string_view name, const PolicyOptions& 
   if (name == "random") return std::make_unique<RandomPolicy>();
   throw std::invalid_argument(fmt::format("policy \"{}\": unknown; known policies are {}", name,
                                           fmt::join(policy_names(), ", ")));
-}
-
-EpisodeResult run_episode(env::SsmcEnv& env, Policy& policy, std::uint64_t seed) {
-  EpisodeResult out;
-  out.policy = policy.name();
-  out.seed = seed;
-  out.reward_sum.assign(env.reward_size(), 0.0);
-  env.reset(seed);
-  policy.begin_episode(env, seed);
-  const std::size_t T = env.max_episode_steps();
-  const std::size_t U = env.uav_count();
-  out.decision_vector.resize(4 * T * U);
-  bool done = false;
-  while (!done) {
-    const std::vector<double> action = policy.act(env);
-    env::SsmcStep step = env.step(action);
-    done = step.done();
-    for (std::size_t k = 0; k < out.reward_sum.size(); ++k) out.reward_sum[k] += step.reward[k];
-    const env::SlotInfo& info = step.info;
-    out.f1_secrecy_bps_hz += info.secrecy_rate_bps_hz / static_cast<double>(T);
-    out.f2_energy_j += info.energy_j / static_cast<double>(T);
-    out.c5_violations += info.c5_violated;
-    out.c6_violations += info.c6_violated;
-    out.c7_violations += info.c7_violated;
-    out.out_of_region_slots += info.out_of_region;
-    for (std::size_t u = 0; u < U; ++u) {
-      const std::size_t i = problem::Ssmcmop::index(info.slot, u, U);
-      out.decision_vector[i] = info.uav_position[u].x();
-      out.decision_vector[i + 1] = info.uav_position[u].y();
-      out.decision_vector[i + 2] = info.uav_position[u].z();
-      out.decision_vector[i + 3] = info.uav_power_dbm[u];
-    }
-    out.slots.push_back(std::move(step.info));
-  }
-  return out;
-}
-
-EpisodeResult run_policy_episode(const Scenario& scenario, std::string_view name,
-                                 std::uint64_t seed, const PolicyOptions& options) {
-  env::SsmcEnv env(scenario);
-  auto policy = make_policy(name, options);
-  return run_episode(env, *policy, seed);
 }
 
 }  // namespace ssmc

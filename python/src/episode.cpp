@@ -1,11 +1,12 @@
 // Played episodes: ssmc.ScriptedPolicy (the C++ baselines hover, greedy, random acting on an
 // ssmc.Env), ssmc.play_episode (one episode through the C++ episode loop, run_episode, with a
 // scripted policy or a Python callable obs -> action) and ssmc.Episode, the result a front row is
-// made of (pareto/played_point.hpp).
+// made of (ssmc/played_point.hpp).
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
 #include "env.hpp"
+#include "ssmc/episode.hpp"
 #include "ssmc/policies.hpp"
 #include "ssmc/reference_rates.hpp"
 #include "ssmc/trajectory_io.hpp"

@@ -1,5 +1,5 @@
 // Front rows between Python and the front format: ssmc.read_front's columns, ssmc.FrontPoint,
-// ssmc.played_front_point (the one way a played result becomes a row, pareto/played_point.hpp)
+// ssmc.played_front_point (the one way a played result becomes a row, played_point.hpp)
 // and ssmc.write_front (the format's atomic writer), so a Python agent's front goes into
 // `ssmc pareto compare` beside the C++ agents'.
 #include "front.hpp"
@@ -8,8 +8,8 @@
 
 #include <algorithm>
 
-#include "ssmc/pareto/played_point.hpp"
-#include "ssmc/policies.hpp"
+#include "ssmc/episode.hpp"
+#include "ssmc/played_point.hpp"
 
 namespace ssmc::python {
 
@@ -92,7 +92,9 @@ void bind_front(py::module_& m) {
          const std::string& solver, std::uint64_t seed, double weight) {
         if (episodes.empty())
           throw std::invalid_argument("played_front_point: no episodes; a row needs at least one");
-        return pareto::played_front_point(episodes, scenario_from(scenario), solver, seed, weight);
+        const Scenario s = scenario_from(scenario);
+        return played_front_point<pareto::FrontPoint>(episodes, s, scenario_key(s), solver, seed,
+                                                      weight);
       },
       py::arg("episodes"), py::arg("scenario"), py::arg("solver"), py::arg("seed"),
       py::arg("weight") = std::numeric_limits<double>::quiet_NaN(),

@@ -6,8 +6,9 @@
 #include <stdexcept>
 
 #include "ssmc/forecast.hpp"
-#include "ssmc/pareto/played_point.hpp"
-#include "ssmc/trajectory_io.hpp"
+#include "ssmc/played_point.hpp"
+#include "ssmc/policies.hpp"
+#include "ssmc/replay.hpp"
 
 namespace ssmc::solvers {
 
@@ -56,12 +57,14 @@ problem::Ssmcmop offline_problem(const Scenario& scenario, std::uint64_t seed, O
                           kSolverInterferenceMarginDb + planned_backoff_db(scenario));
 }
 
-PlayedSolution play_solution(const Scenario& scenario, std::uint64_t seed, const SolvedPoint& point,
-                             const std::string& solver, OfflineMode mode) {
+PlayedSolution play_solution(const Scenario& scenario, const std::string& key, std::uint64_t seed,
+                             const SolvedPoint& point, const std::string& solver,
+                             OfflineMode mode) {
   PlayedSolution out;
   out.episode = replay_decision(scenario, seed, point.decision, solver);
   const EpisodeResult* one = &out.episode;
-  out.row = pareto::played_front_point({one, 1}, scenario, solver, seed, point.weight);
+  out.row = played_front_point<pareto::FrontPoint>({one, 1}, scenario, key, solver, seed,
+                                                   point.weight);
   out.row.extras.insert(out.row.extras.end(),
                         {{"mode", std::string(to_string(mode))},
                          {"label", point.label},
@@ -79,8 +82,9 @@ pareto::Front offline_front(const SolverResult& result, const Scenario& scenario
                             std::uint64_t seed, OfflineMode mode,
                             std::vector<EpisodeResult>* episodes) {
   pareto::Front front = pareto::make_ssmc_front();
+  const std::string key = scenario_key(scenario);  // once: it renders the whole scenario
   for (const auto& p : result.points) {
-    PlayedSolution played = play_solution(scenario, seed, p, result.solver, mode);
+    PlayedSolution played = play_solution(scenario, key, seed, p, result.solver, mode);
     front.points.push_back(std::move(played.row));
     if (episodes) episodes->push_back(std::move(played.episode));
   }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "ssmc/episode.hpp"
 #include "ssmc/reference_rates.hpp"
 
 namespace ssmc::solvers {

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "ssmc/env/ssmc_env.hpp"
+#include "ssmc/episode.hpp"
 #include "ssmc/policies.hpp"
 #include "ssmc/problem/ssmcmop.hpp"
 #include "ssmc/reference_rates.hpp"

@@ -3,10 +3,11 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "ssmc/episode.hpp"
 #include "ssmc/feasibility.hpp"
-#include "ssmc/policies.hpp"
 #include "ssmc/problem/ssmcmop.hpp"
 #include "ssmc/reference_rates.hpp"
+#include "ssmc/replay.hpp"
 #include "ssmc/trajectory_io.hpp"
 #include "ssmc/uav_power.hpp"
 

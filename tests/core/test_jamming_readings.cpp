@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include "ssmc/episode.hpp"
 #include "ssmc/link_budget.hpp"
-#include "ssmc/policies.hpp"
 #include "ssmc/realisation.hpp"
 #include "ssmc/reference_rates.hpp"
 #include "ssmc/scenario.hpp"

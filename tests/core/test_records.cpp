@@ -18,7 +18,7 @@
 
 #include "ssmc/atomic_file.hpp"
 #include "ssmc/env/ssmc_env.hpp"
-#include "ssmc/policies.hpp"
+#include "ssmc/episode.hpp"
 #include "ssmc/problem/problem.hpp"
 #include "ssmc/problem/ssmcmop.hpp"
 #include "ssmc/reference_rates.hpp"

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "ssmc/policies.hpp"
+#include "ssmc/episode.hpp"
 #include "ssmc/random.hpp"
 #include "ssmc/scenario.hpp"
 #include "ssmc/uav_power.hpp"

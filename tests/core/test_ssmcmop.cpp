@@ -1,8 +1,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "ssmc/policies.hpp"
+#include "ssmc/episode.hpp"
 #include "ssmc/problem/ssmcmop.hpp"
+#include "ssmc/replay.hpp"
 #include "ssmc/trajectory_io.hpp"
 
 using ssmc::problem::Problem;

@@ -6,13 +6,13 @@
 #include <sstream>
 
 #include "helpers.hpp"
+#include "ssmc/episode.hpp"
 #include "ssmc/experiments/cell.hpp"
 #include "ssmc/experiments/cell_kinds.hpp"
 #include "ssmc/experiments/report.hpp"
 #include "ssmc/experiments/study.hpp"
 #include "ssmc/experiments/sweep.hpp"
-#include "ssmc/pareto/played_point.hpp"
-#include "ssmc/policies.hpp"
+#include "ssmc/played_point.hpp"
 #include "ssmc/solvers/offline_mode.hpp"
 #include "ssmc/solvers/registry.hpp"
 #include "ssmc/solvers/ssmcmop_setup.hpp"
@@ -55,8 +55,8 @@ TEST_CASE("a policy's episode gives the same front row in a sweep cell and direc
   REQUIRE(cells[0].solver == "greedy");
   const CellResult cell = run_cell(cells[0]);
   const EpisodeResult e = run_policy_episode(cells[0].scenario, "greedy", 4);
-  const pareto::FrontPoint direct =
-      pareto::played_front_point({&e, 1}, cells[0].scenario, "greedy", 4);
+  const pareto::FrontPoint direct = played_front_point<pareto::FrontPoint>(
+      {&e, 1}, cells[0].scenario, scenario_key(cells[0].scenario), "greedy", 4);
   REQUIRE(cell.front->points.size() == 1);
   check_same_row(cell.front->points.front(), direct);
   CHECK(cell.front->points.front().scenario == scenario_hash(default_scenario()));

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <string>
 
-#include "ssmc/policies.hpp"
+#include "ssmc/episode.hpp"
 #include "ssmc/reference_rates.hpp"
 #include "ssmc/solvers/detail/dominance.hpp"
 #include "ssmc/solvers/offline_mode.hpp"

@@ -12,7 +12,7 @@
 #include <span>
 #include <string>
 
-#include "ssmc/policies.hpp"
+#include "ssmc/episode.hpp"
 #include "ssmc/scenario.hpp"
 
 namespace ssmc {

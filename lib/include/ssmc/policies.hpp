@@ -20,6 +20,7 @@
 
 #include "ssmc/env/ssmc_env.hpp"
 #include "ssmc/parameter_table.hpp"
+#include "ssmc/policy.hpp"
 #include "ssmc/scenario.hpp"
 
 namespace ssmc {
@@ -43,38 +44,10 @@ U2vDeviation u2v_deviation(const U2vChannelParameters& channel);
 // Back-off below I_0 (dB) of the expected interference for the given violation probability.
 double chance_backoff_db(const U2vChannelParameters& channel, double violation_probability);
 
-class Policy {
- public:
-  virtual ~Policy() = default;
-  virtual std::string name() const = 0;
-  virtual void begin_episode(const env::SsmcEnv& env, std::uint64_t seed) = 0;
-  virtual std::vector<double> act(const env::SsmcEnv& env) = 0;
-};
-
 // Throws std::invalid_argument naming the known policies for an unknown name, and ScenarioError
 // naming the option and its rule for an option out of its range.
 std::unique_ptr<Policy> make_policy(std::string_view name, const PolicyOptions& options = {});
 std::vector<std::string> policy_names();
-
-struct EpisodeResult {
-  std::string policy;
-  std::uint64_t seed = 0;
-  double f1_secrecy_bps_hz = 0.0;  // mean secrecy rate over the slots
-  double f2_energy_j = 0.0;        // mean UAV energy per slot (all UAVs)
-  std::vector<double> reward_sum;  // sum of the reward vectors
-  std::size_t c5_violations = 0, c6_violations = 0, c7_violations = 0, out_of_region_slots = 0;
-  std::vector<env::SlotInfo> slots;
-  // The played trajectory in the SSMCMOP layout of the same (scenario, seed).
-  std::vector<double> decision_vector;
-  // Replays of a decision vector (replay_decision): per slot, true when the flown position of
-  // some UAV differs from the decision's by more than 1 mm (the move broke a speed limit or the
-  // region, so the UAV could not fly it). Empty for other episodes.
-  std::vector<bool> unflown_slot;
-};
-
-EpisodeResult run_episode(env::SsmcEnv& env, Policy& policy, std::uint64_t seed);
-EpisodeResult run_policy_episode(const Scenario& scenario, std::string_view policy,
-                                 std::uint64_t seed, const PolicyOptions& options = {});
 
 // Highest power (dBm) keeping the expected-channel interference at every vessel `backoff_db` below
 // I_0, for UAV `uav` at `position` with the other UAVs as they are in `env`, clipped to [P_min,

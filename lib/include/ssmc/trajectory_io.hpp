@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <string>
 
-#include "ssmc/policies.hpp"
+#include "ssmc/episode.hpp"
 #include "ssmc/reference_rates.hpp"
 #include "ssmc/scenario.hpp"
 
@@ -16,11 +16,5 @@ std::string summary_json(const Scenario& scenario, const EpisodeResult& episode,
 // Writes DIR/trajectory.csv and DIR/summary.json atomically (creating DIR).
 void write_episode(const std::filesystem::path& dir, const Scenario& scenario,
                    const EpisodeResult& episode, const ReferenceRates& reference);
-
-// Plays a decision vector in the SSMCMOP layout through the environment of the same (scenario,
-// seed): per slot the displacement to the next position and its power. Moves beyond the speed
-// limits are clipped by the environment (and then differ from the decision vector).
-EpisodeResult replay_decision(const Scenario& scenario, std::uint64_t seed,
-                              const std::vector<double>& decision, const std::string& label);
 
 }  // namespace ssmc

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "ssmc/power_bound.hpp"
 #include "ssmc/uav_energy.hpp"
 #include "ssmc/uav_power.hpp"
 #include "ssmc/units.hpp"
@@ -257,19 +258,14 @@ void Ssmcmop::add_radio_terms(std::span<const double> x, std::span<const Ssmcmop
 double Ssmcmop::power_bound_dbm(std::size_t t, std::size_t uav, const Eigen::Vector3d& p) const {
   const Scenario& s = scenario_;
   const std::size_t na = s.alices.size(), ne = s.eves.size();
-  double bound = s.uav.power_max_dbm;
-  const double gu = s.uav.antenna_gain_dbi, ge = s.radio.eve_jamming_gain_dbi;
-  const double limit_dbm = s.radio.interference_limit_dbm - backoff_db_;
-  for (std::size_t v = 0; v < na; ++v) {
-    const double h = u2v_power_gain(s.u2v, (p - realisation_.alice_position(v, t)).norm(),
-                                    realisation_.u2v_alice[t - 1][uav * na + v]);
-    bound = std::min(bound, limit_dbm - gu - units::linear_to_db(h));
-  }
-  for (std::size_t v = 0; v < ne; ++v) {
-    const double h = u2v_power_gain(s.u2v, (p - realisation_.eve_position(v, t)).norm(),
+  const double bound =
+      interference_power_bound_dbm(s, na, ne, backoff_db_, [&](Victim victim, std::size_t v) {
+        return victim == Victim::alice
+                   ? u2v_power_gain(s.u2v, (p - realisation_.alice_position(v, t)).norm(),
+                                    realisation_.u2v_alice[t - 1][uav * na + v])
+                   : u2v_power_gain(s.u2v, (p - realisation_.eve_position(v, t)).norm(),
                                     realisation_.u2v_eve[t - 1][uav * ne + v]);
-    bound = std::min(bound, limit_dbm - gu - ge - units::linear_to_db(h));
-  }
+      });
   // A hair (1e-4 dB) inside the bound, so that the point stays feasible with the 1e-6 floor of
   // the interference (at most 4.3e-6 dB) added.
   return std::max(bound - 1e-4, s.uav.power_min_dbm);

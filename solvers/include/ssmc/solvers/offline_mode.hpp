@@ -10,14 +10,14 @@
 //                 methods", which it argues fail in a dynamic sea.
 // Either way the solution's trajectory is played open loop in the environment on the realised
 // episode of the seed and judged by the one feasibility rule (ssmc/feasibility.hpp), like any
-// played episode: its front row is pareto::played_front_point of that episode.
+// played episode: its front row is ssmc::played_front_point of that episode.
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "ssmc/pareto/front.hpp"
-#include "ssmc/policies.hpp"
+#include "ssmc/episode.hpp"
 #include "ssmc/problem/ssmcmop.hpp"
 #include "ssmc/scenario.hpp"
 #include "ssmc/solvers/result.hpp"
@@ -49,8 +49,10 @@ struct PlayedSolution {
   EpisodeResult episode;
   pareto::FrontPoint row;
 };
-PlayedSolution play_solution(const Scenario& scenario, std::uint64_t seed, const SolvedPoint& point,
-                             const std::string& solver, OfflineMode mode);
+// `key` is scenario_key(scenario) (played_point.hpp).
+PlayedSolution play_solution(const Scenario& scenario, const std::string& key, std::uint64_t seed,
+                             const SolvedPoint& point, const std::string& solver,
+                             OfflineMode mode);
 
 // Every returned point of `result`, played: the SSMC front of an offline run.
 pareto::Front offline_front(const SolverResult& result, const Scenario& scenario,

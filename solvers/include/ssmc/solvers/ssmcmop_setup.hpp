@@ -16,7 +16,7 @@
 #include <cstdint>
 #include <string>
 
-#include "ssmc/policies.hpp"
+#include "ssmc/episode.hpp"
 #include "ssmc/problem/ssmcmop.hpp"
 #include "ssmc/scenario.hpp"
 #include "ssmc/solvers/offline_mode.hpp"

@@ -7,9 +7,9 @@
 #include <span>
 #include <vector>
 
+#include "ssmc/episode.hpp"
 #include "ssmc/experiments/cell.hpp"
 #include "ssmc/experiments/cell_result.hpp"
-#include "ssmc/policies.hpp"
 #include "ssmc/reference_rates.hpp"
 
 namespace ssmc::experiments::detail {
@@ -18,7 +18,7 @@ namespace ssmc::experiments::detail {
 // scalarised_return (Eq. 19 at weight_tau_1 = 0.5), slots,
 // c5/c6/c7_violations, out_of_region_slots, optimal_mean_bps_hz, non_uav_mean_bps_hz,
 // violation_share, hard_violation_slots and feasible (the one feasibility rule, feasibility.hpp).
-// Curves: secrecy_per_slot, energy_per_slot. Front: the episode's row (played_point.hpp).
+// Curves: secrecy_per_slot, energy_per_slot. Front: the episode's row (ssmc/played_point.hpp).
 CellResult episode_result(const EpisodeResult& episode, const ReferenceRates& reference,
                           const Cell& cell);
 

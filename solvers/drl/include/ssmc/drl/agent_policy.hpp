@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "ssmc/drl/agent.hpp"
-#include "ssmc/policies.hpp"
+#include "ssmc/policy.hpp"
 
 namespace ssmc::drl {
 
