@@ -5,6 +5,7 @@
 
 #include <toml++/toml.h>
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -111,14 +112,13 @@ Scenario apply_assignment(const Scenario& base, const nlohmann::json& assignment
                           const std::string& source_name) {
   Scenario scenario = base;
   for (auto it = assignment.begin(); it != assignment.end(); ++it) {
-    const std::string& key = it.key();
-    const auto dot = key.rfind('.');
-    std::string text;
-    if (dot == std::string::npos)
-      text = fmt::format("{} = {}\n", key, it->dump());
-    else
-      text = fmt::format("[{}]\n{} = {}\n", key.substr(0, dot), key.substr(dot + 1), it->dump());
-    apply_toml(scenario, text, fmt::format("{} (grid {} = {})", source_name, key, it->dump()));
+    // JSON writes nan and inf as null; the message shows them as they are.
+    const std::string value = it->is_number_float() && !std::isfinite(it->get<double>())
+                                  ? fmt::format("{}", it->get<double>())
+                                  : it->dump();
+    set_scenario_field(
+        scenario, it.key(), *it,
+        fmt::format("{} (grid {} = {})", source_name, key_in_message(it.key()), value));
   }
   return scenario;
 }

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -216,6 +217,28 @@ std::string shown_in_message(std::string_view text) {
   constexpr std::size_t whole = 64, kept = 60;
   if (text.size() <= whole) return std::string(text);
   return std::string(text.substr(0, kept)) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
+std::string key_in_message(std::string_view key) {
+  auto plain = [](unsigned char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-' || c == '.';
+  };
+  if (!key.empty() && std::all_of(key.begin(), key.end(), plain)) return shown_in_message(key);
+  std::string quoted = "\"";
+  for (const unsigned char c : key) {
+    if (c == '"' || c == '\\') {
+      quoted += '\\';
+      quoted += static_cast<char>(c);
+    } else if (c == '\n') {
+      quoted += "\\n";
+    } else if (c < 0x20 || c == 0x7f) {
+      quoted += fmt::format("\\u{:04x}", c);
+    } else {
+      quoted += static_cast<char>(c);
+    }
+  }
+  return shown_in_message(quoted + '"');
 }
 
 }  // namespace ssmc

@@ -128,6 +128,20 @@ TEST_CASE("study errors name the file, the key and the rule", "[study]") {
              Catch::Contains("power_max_dbm"));
   CHECK_THAT(error_of(head + hover + "[grid]\nradio.interference_limit_dbm = []\n"),
              Catch::Contains("non-empty array"));
+  // A grid value is set by its key through the field table, not spliced into TOML text, where
+  // this key set time.slot_count = 3 and commented the value out.
+  const std::string hostile =
+      error_of(head + hover + "[grid]\n\"time.slot_count = 3\\n#\" = [40]\n");
+  CHECK_THAT(hostile,
+             Catch::Contains("\"time.slot_count = 3\\n#\": unknown key; known keys of [time]"));
+  CHECK(hostile.find('\n') == std::string::npos);
+  CHECK_THAT(error_of(head + hover + "[grid]\nradio.noise_dbm = [nan]\n"),
+             Catch::Contains(
+                 "(grid radio.noise_dbm = nan): radio.noise_dbm = nan: must be a finite number"));
+  CHECK_THAT(error_of(head + hover + "[grid]\ntime.slot_s = [inf]\n"),
+             Catch::Contains("time.slot_s = inf: must be a finite number"));
+  CHECK_THAT(error_of(head + hover + "[grid]\nalice.start_x_m = [3.0]\n"),
+             Catch::Contains("alice.start_x_m: unknown section"));
   CHECK_THAT(error_of("name = \"bad\"\nseeds = [1, 1]\n" + hover),
              Catch::Contains("seeds must be distinct"));
   CHECK_THAT(error_of(head + hover + "colour = 3\n"), Catch::Contains("colour: unknown key"));

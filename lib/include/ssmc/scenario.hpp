@@ -5,6 +5,7 @@
 // lengths of the [[satellite]], [[uav]], [[alice]] and [[eve]] arrays (default one each).
 #include <cstdint>
 #include <filesystem>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -208,6 +209,14 @@ Scenario load_scenario_or_default(const std::filesystem::path& path);
 Scenario parse_scenario(const std::string& toml_text, const std::string& source_name = "<string>");
 // Applies a TOML text onto an existing scenario (overrides of experiment grids), then validates.
 void apply_toml(Scenario& scenario, const std::string& toml_text, const std::string& source_name);
+// Sets one field by its dotted key ("uav_model.power_max_dbm", or "name") to a value, typed
+// through the field table of its section with the reader's conversions and rules (a finite number,
+// an integer, the range), then validates, as apply_toml does: a study's grid point without a round
+// trip through TOML text. A key that names no field of a [section] (the arrays of tables
+// [[satellite]], [[uav]], [[alice]] and [[eve]] included) is refused with one ScenarioError that
+// names it. Messages start with `source_name`; on an error `scenario` is left as it was.
+void set_scenario_field(Scenario& scenario, const std::string& key, const nlohmann::json& value,
+                        const std::string& source_name);
 // Commented TOML of every field (the output of `ssmc scenario defaults`).
 std::string to_toml(const Scenario& scenario, bool with_comments = true);
 // Every section's fields with the scenario's values as defaults, their ranges and docs, as

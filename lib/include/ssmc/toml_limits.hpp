@@ -30,5 +30,9 @@ inline std::string_view checked_toml(std::string_view text, std::string_view sou
 // A key or value as an error message shows it: whole up to 64 characters, else its first 60 and
 // how long it is ("aaaa... (5242880 characters)"), so a huge unknown key gives one short line.
 std::string shown_in_message(std::string_view text);
+// A key as a message shows it: as written where it holds only letters, digits, '_', '-' and '.';
+// else quoted, with quotes, backslashes and control characters escaped, so that a hostile key
+// ("time.slot_count = 3\n#") reads as one key on one line. Shortened as shown_in_message.
+std::string key_in_message(std::string_view key);
 
 }  // namespace ssmc
