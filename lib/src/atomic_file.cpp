@@ -5,6 +5,8 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -49,6 +51,14 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
       throw std::runtime_error("cannot write " + path.string() +
                                ": fsync of its directory: " + std::strerror(errno));
   }
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument("cannot open file '" + path.string() + "'");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return std::move(buffer).str();
 }
 
 }  // namespace ssmc

@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "ssmc/atomic_file.hpp"
 #include "ssmc/pareto/attainment.hpp"
-#include "ssmc/pareto/detail/atomic_file.hpp"
 #include "ssmc/pareto/detail/csv.hpp"
 #include "ssmc/pareto/dominance.hpp"
 #include "ssmc/pareto/front_points.hpp"
@@ -391,10 +391,10 @@ std::string format_runs_csv(const Comparison& c) {
 
 void write_comparison(const Comparison& c, const std::filesystem::path& directory) {
   std::filesystem::create_directories(directory);
-  detail::write_file_atomically(directory / "table.csv", format_comparison_csv(c));
-  detail::write_file_atomically(directory / "table.json", format_comparison_json(c));
-  detail::write_file_atomically(directory / "table.md", format_comparison_markdown(c));
-  detail::write_file_atomically(directory / "runs.csv", format_runs_csv(c));
+  write_file_atomically(directory / "table.csv", format_comparison_csv(c));
+  write_file_atomically(directory / "table.json", format_comparison_json(c));
+  write_file_atomically(directory / "table.md", format_comparison_markdown(c));
+  write_file_atomically(directory / "runs.csv", format_runs_csv(c));
   if (!c.median_attainment.empty()) {
     Front columns;
     columns.objective_names = c.objective_names;
@@ -414,7 +414,7 @@ void write_comparison(const Comparison& c, const std::filesystem::path& director
       point.objectives = from_minimisation(s.minimised[corner++], c.directions);
       return true;
     });
-    detail::write_file_atomically(directory / "attainment_50.csv", text);
+    write_file_atomically(directory / "attainment_50.csv", text);
   }
 }
 

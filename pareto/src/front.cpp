@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <unordered_set>
 
-#include "ssmc/pareto/detail/atomic_file.hpp"
+#include "ssmc/atomic_file.hpp"
 #include "ssmc/pareto/detail/csv.hpp"
 
 namespace ssmc::pareto {
@@ -349,11 +349,11 @@ Front parse_front_csv(std::string_view text, std::string_view source) {
 }
 
 void write_front_csv(const std::filesystem::path& path, const Front& front) {
-  detail::write_file_atomically(path, format_front_csv(front));
+  write_file_atomically(path, format_front_csv(front));
 }
 
 Front read_front_csv(const std::filesystem::path& path) {
-  return parse_front_csv(detail::read_file(path), path.string());
+  return parse_front_csv(read_file(path), path.string());
 }
 
 }  // namespace ssmc::pareto

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "ssmc/pareto/detail/atomic_file.hpp"
+#include "ssmc/atomic_file.hpp"
 #include "ssmc/pareto/detail/csv.hpp"
 #include "ssmc/pareto/front.hpp"
 #include "ssmc/pareto/front_points.hpp"
@@ -87,7 +87,7 @@ PointSet minimised_front_points(std::string_view text, const std::string& source
 }  // namespace
 
 PointSet read_plain_points(const std::filesystem::path& path) {
-  const std::string text = detail::read_file(path);
+  const std::string text = read_file(path);
   std::size_t line_number = 0;
   bool seen_row = false;
   std::size_t dimension = 0;
@@ -143,7 +143,7 @@ double hypervolume_of_file(const std::filesystem::path& path,
   std::vector<Direction> directions;
   std::optional<PointSet> front_points;
   {
-    const std::string text = detail::read_file(path);  // freed before the hypervolume
+    const std::string text = read_file(path);  // freed before the hypervolume
     if (is_front_format(text))
       front_points = minimised_front_points(text, path.string(), directions);
   }

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "ssmc/pareto/detail/atomic_file.hpp"
+#include "ssmc/atomic_file.hpp"
 
 namespace ssmc::pareto {
 
@@ -77,7 +77,7 @@ void Runs::add(const Front& front) {
 Runs read_runs(std::span<const std::filesystem::path> files) {
   Runs runs;
   for (const auto& file : files) {
-    const std::string text = detail::read_file(file);
+    const std::string text = read_file(file);
     visit_front_csv(
         text, file.string(), [&](const Front& columns) { runs.add_columns(columns); },
         [&](const FrontPoint& point) { runs.add(point); });
