@@ -13,7 +13,7 @@
 
 namespace ssmc::experiments::detail {
 
-CellResult episode_result(const EpisodeResult& episode, const ReferenceRates& reference,
+CellResult episode_record(const EpisodeResult& episode, const ReferenceRates& reference,
                           const Cell& cell) {
   CellResult r;
   r.metrics["f1_secrecy_bps_hz"] = episode.f1_secrecy_bps_hz;
@@ -46,11 +46,17 @@ CellResult episode_result(const EpisodeResult& episode, const ReferenceRates& re
   r.metrics["violation_share"] = verdict.violation_share;
   r.metrics["hard_violation_slots"] = static_cast<double>(verdict.counts.hard_violation_slots);
   r.metrics["feasible"] = verdict.feasible ? 1.0 : 0.0;
+  r.trajectory_csv = trajectory_csv(episode, reference);
+  return r;
+}
+
+CellResult episode_result(const EpisodeResult& episode, const ReferenceRates& reference,
+                          const Cell& cell) {
+  CellResult r = episode_record(episode, reference, cell);
   pareto::Front front = pareto::make_ssmc_front();
   front.points.push_back(played_front_point<pareto::FrontPoint>(
       {&episode, 1}, cell.scenario, cell.scenario_hash, cell.solver, cell.seed));
   r.front = std::move(front);
-  r.trajectory_csv = trajectory_csv(episode, reference);
   return r;
 }
 

@@ -119,13 +119,16 @@ CellResult run_offline_cell(const Cell& cell) {
   std::vector<EpisodeResult> played;
   pareto::Front front = solvers::offline_front(solved, cell.scenario, cell.seed, mode, &played);
   for (auto& row : front.points) row.solver = cell.solver;
-  const ReferenceRates reference = reference_rates(cell.scenario, cell.seed);
+  // Clairvoyant, the problem holds the realisation of the seed (offline_problem): no second draw.
+  const ReferenceRates reference = mode == solvers::OfflineMode::clairvoyant
+                                       ? reference_rates(cell.scenario, setup.problem.realisation())
+                                       : reference_rates(cell.scenario, cell.seed);
 
   CellResult result;
   std::size_t feasible = 0;
   for (const auto& row : front.points) feasible += row.feasible;
   if (const std::size_t k = knee(front); k != std::string::npos) {
-    result = episode_result(played[k], reference, cell);
+    result = episode_record(played[k], reference, cell);
   } else {
     result.metrics["optimal_mean_bps_hz"] = reference.optimal_mean_bps_hz;
     result.metrics["non_uav_mean_bps_hz"] = reference.non_uav_mean_bps_hz;

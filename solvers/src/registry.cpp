@@ -33,8 +33,10 @@ SolverFunction epsilon_constraint(LocalSolver local) {
 
 const std::vector<SolverEntry>& solver_registry() {
   static const std::vector<SolverEntry> registry{
-      {"ipopt", "weighted-sum sweep, Ipopt (L-BFGS Hessian, MUMPS)", weighted_sum(solve_with_ipopt),
-       false},
+      {"ipopt",
+       "weighted-sum sweep, Ipopt, the problem's exact Lagrangian Hessian where it has one (else "
+       "L-BFGS), MUMPS",
+       weighted_sum(solve_with_ipopt), false},
       {"nlopt-slsqp", "weighted-sum sweep, NLopt SLSQP",
        weighted_sum(nlopt_local(NloptAlgorithm::slsqp))},
       {"nlopt-mma", "weighted-sum sweep, NLopt MMA",

@@ -14,7 +14,7 @@
 namespace ssmc::drl {
 
 namespace {
-// One line per algorithm. drl-baselines registers ddpg, td3 and ppo here.
+// One line per algorithm: the paper's SAC and TransSAC, and the baselines DDPG, TD3 and PPO.
 const std::vector<std::pair<std::string, AgentMaker>>& registry() {
   static const std::vector<std::pair<std::string, AgentMaker>> makers = {
       {"sac", &make_sac},       {"transsac", &make_transsac}, {"ddpg", &make_ddpg_agent},

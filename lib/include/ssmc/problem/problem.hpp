@@ -1,6 +1,6 @@
 #pragma once
-// The generic multi-objective problem that every offline solver takes (STYLE.md: one problem
-// interface, many solvers). A user problem is a plain type that satisfies MultiObjectiveProblem;
+// The generic multi-objective problem that every offline solver takes: one problem interface,
+// many solvers. A user problem is a plain type that satisfies MultiObjectiveProblem;
 // Problem wraps any such type by value. Gradients are an optional ability, detected through the
 // DifferentiableProblem concept rather than inherited.
 //

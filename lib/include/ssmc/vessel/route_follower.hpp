@@ -41,8 +41,6 @@ class RouteFollower {
     return command(state.eta.data(), state.nu.data(), dt);
   }
 
-  // Index of the waypoint steered for; equals the route size once the route is done.
-  std::size_t active_waypoint() const { return active_; }
   bool finished() const { return active_ >= route_.size(); }
   // Signed distance from the current leg (positive to starboard of the leg direction) (m).
   double cross_track_error(double north_m, double east_m) const;

@@ -48,8 +48,8 @@ class SeaState {
            double duration_s);
 
   std::array<double, 2> current_ned() const { return current_ned_; }
-  double wind_direction() const { return wind_direction_; }  // toward which it blows, from north
-  double wave_direction() const { return wind_direction_; }  // propagation direction
+  // Toward which the wind blows (and the waves run), from north (rad).
+  double wind_direction() const { return wind_direction_; }
   double wind_speed(double t) const;                         // mean + gust (m/s)
   double wave_elevation(double t, double north, double east) const;  // zeta, up positive (m)
   const std::vector<WaveComponent>& wave_components() const { return waves_; }

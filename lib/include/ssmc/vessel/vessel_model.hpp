@@ -49,8 +49,6 @@ class VesselModel {
   double natural_period_pitch() const;
   double damping_ratio_roll() const;
 
-  // Diagonal of M_RB + M_A.
-  const Vector6& mass_diagonal() const { return mass_; }
   const VesselParameters& parameters() const { return parameters_; }
 
  private:

@@ -1,7 +1,8 @@
 #pragma once
 // Ipopt 3.11 (Waechter & Biegler, Math. Program. 106, 2006) behind the LocalSolver signature:
-// a TNLP adapter with dense Jacobians, the limited-memory (L-BFGS) Hessian approximation and the
-// MUMPS linear solver. Output is silenced.
+// a TNLP adapter with the problem's sparse Jacobian pattern, the problem's exact Lagrangian Hessian
+// where it has one (LocalSolverSettings::hessian, the default; else the limited-memory L-BFGS
+// approximation) and the MUMPS linear solver. Output is silenced.
 #include <span>
 
 #include "ssmc/solvers/local_solver.hpp"

@@ -21,6 +21,10 @@ namespace ssmc::experiments::detail {
 // Curves: secrecy_per_slot, energy_per_slot. Front: the episode's row (ssmc/played_point.hpp).
 CellResult episode_result(const EpisodeResult& episode, const ReferenceRates& reference,
                           const Cell& cell);
+// episode_result without the front, for a kind that makes its own (the offline kind: every
+// returned point's row).
+CellResult episode_record(const EpisodeResult& episode, const ReferenceRates& reference,
+                          const Cell& cell);
 
 // The episodes a cell plays: one on its own seed, or, with the option evaluation_seeds = n > 0, n
 // episodes on the fixed seeds derive_seed(seed, "evaluation", k) (ssmc/evaluation_seeds.hpp) —

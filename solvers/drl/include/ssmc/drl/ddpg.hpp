@@ -3,7 +3,7 @@
 // update kappa = 0.005, gamma = 0.9, learning rate 3e-4 (AgentConfig, Table III),
 // Ornstein-Uhlenbeck exploration noise theta = 0.15, sigma = 0.2 (ou_noise.hpp).
 //
-// Vector reward: like drl-core's SAC the critic has one output per objective (vector_critic.hpp),
+// Vector reward: like SAC's (sac.hpp) the critic has one output per objective (vector_critic.hpp),
 // trained on the per-objective Bellman targets y_m = r_m + gamma (1 - d) Q'_m(s', mu'(s')); the
 // scalarisation weight tau enters only the actor loss, -mean(sum_m tau_m Q_m(s, mu(s))) (Eq. 19).
 // For one objective this is the textbook DDPG.

@@ -37,7 +37,6 @@ class MabWeightScheme {
   double utility(std::span<const double> episode_reward_sum, std::size_t episode_steps) const;
 
   const std::vector<double>& arm(std::size_t k) const { return arms_.at(k); }
-  std::size_t arm_count() const { return arms_.size(); }
   const std::vector<double>& estimates() const { return estimates_; }
   const std::vector<std::uint64_t>& counts() const { return counts_; }
   double epsilon() const { return epsilon_; }

@@ -69,7 +69,6 @@ class SacAgent final : public Agent {
   std::array<double, 5> gradient_step();
   double alpha() const;
   const MabWeightScheme* mab() const { return mab_ ? &*mab_ : nullptr; }
-  std::uint64_t gradient_steps_done() const { return gradient_steps_; }
   // The gradients left by the last gradient step: the actor's and the critics' (V, encoder, Q),
   // flat (for the test that compares the fused heads with LibTorch's autograd).
   torch::Tensor actor_gradient() const { return actor_parameters_.gradient(); }

@@ -3,7 +3,7 @@
 // kappa = 0.005, gamma = 0.9, learning rate 3e-4, policy delay 2, target policy noise 0.2 clipped
 // at 0.5; Gaussian exploration noise 0.1 (Fujimoto et al.) and uniform warm-up actions.
 //
-// Vector reward: both critics have one output per objective, as drl-core's SAC and our DDPG. The
+// Vector reward: both critics have one output per objective, as SAC's (sac.hpp) and DDPG's. The
 // clipped double-Q target takes, sample by sample, the whole vector of the critic whose scalarised
 // value tau . Q'_k is smaller (twin_min_target), so for one objective it is exactly min(Q'_1, Q'_2)
 // and for several it stays the pessimistic choice under the weight the policy optimises.
