@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <boost/math/distributions/students_t.hpp>
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -492,11 +491,9 @@ class ExperimentReport {
 
 }  // namespace
 
+// The report's name for the one interval of the pareto statistics.
 double confidence_half_width_95(double std, std::size_t n) {
-  if (n < 2 || std::isnan(std)) return std::numeric_limits<double>::quiet_NaN();
-  const boost::math::students_t t(static_cast<double>(n - 1));
-  return boost::math::quantile(boost::math::complement(t, 0.025)) * std /
-         std::sqrt(static_cast<double>(n));
+  return pareto::confidence_half_width_95(std, n);
 }
 
 void write_report(const fs::path& database, const fs::path& out_dir, const ReportOptions& options) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <boost/math/distributions/normal.hpp>
+#include <boost/math/distributions/students_t.hpp>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -92,6 +93,23 @@ Summary summarise(std::span<const double> values) {
     s.std = std::sqrt(sum / static_cast<double>(s.count - 1));
   }
   return s;
+}
+
+double confidence_half_width_95(double std, std::size_t n) {
+  if (n < 2 || std::isnan(std)) return std::numeric_limits<double>::quiet_NaN();
+  const boost::math::students_t t(static_cast<double>(n - 1));
+  return boost::math::quantile(boost::math::complement(t, 0.025)) * std /
+         std::sqrt(static_cast<double>(n));
+}
+
+MeanInterval mean_interval_95(std::span<const double> values) {
+  std::vector<double> present;
+  for (double v : values)
+    if (!std::isnan(v)) present.push_back(v);
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  if (present.empty()) return {0, nan, nan};
+  const Summary s = summarise(present);
+  return {s.count, s.mean, confidence_half_width_95(s.std, s.count)};
 }
 
 std::vector<double> mid_ranks(std::span<const double> values) {

@@ -7,6 +7,7 @@
 #include "ssmc/pareto/hypervolume.hpp"
 #include "ssmc/pareto/indicators.hpp"
 #include "ssmc/pareto/point_set.hpp"
+#include "ssmc/pareto/statistics.hpp"
 
 namespace ssmc::python {
 namespace {
@@ -86,6 +87,19 @@ void bind_pareto(py::module_& m) {
   indicator("inverted_generational_distance_plus", &pareto::inverted_generational_distance_plus);
   indicator("additive_epsilon", &pareto::additive_epsilon);
   indicator("coverage", &pareto::coverage);
+  p.def("confidence_half_width_95", &pareto::confidence_half_width_95, py::arg("std"), py::arg("n"),
+        "Half-width of the 95 % Student-t interval of a mean of n values of sample standard "
+        "deviation std (NaN for n < 2), as the report tables give it.");
+  p.def(
+      "mean_interval_95",
+      [](const Array& values) {
+        const pareto::MeanInterval m =
+            pareto::mean_interval_95(vector_of(values, "mean_interval_95: values"));
+        return py::make_tuple(m.count, m.mean, m.half_width);
+      },
+      py::arg("values"),
+      "(count, mean, half-width) of the values that are not NaN: the report's mean and 95 % "
+      "Student-t half-width (mean NaN without a value, half-width NaN below 2 values).");
   p.def(
       "spacing", [](const Array& a) { return pareto::spacing(point_set(a, "spacing")); },
       py::arg("approximation"));

@@ -1,4 +1,5 @@
-"""The pareto library on numpy arrays (docs/pareto.md): rows are points, columns objectives.
+"""The pareto library on numpy arrays (docs/pareto.md): rows are points, columns objectives; and
+its statistics of a metric over seeds (the report's Student-t interval).
 
 Every function takes minimised objectives; `maximise` (one bool per objective, or None for all
 minimised) negates the maximised columns first, so natural units can be passed as they are, e.g.
@@ -87,3 +88,18 @@ def front_points(front, feasible_only=True):
     rows = front[front["feasible"]] if feasible_only else front
     names = list(directions)
     return rows[names].to_numpy(dtype=np.float64), [directions[n] == "max" for n in names]
+
+
+def confidence_half_width_95(std: float, n: int) -> float:
+    """Half-width of the 95 % Student-t interval of a mean of n values of sample standard
+    deviation `std` (NaN for n < 2), as `ssmc report` gives it."""
+    return _p.confidence_half_width_95(float(std), int(n))
+
+
+def mean_interval(values) -> tuple:
+    """(mean, half-width) of the 95 % Student-t interval of `values`, the report's, over the
+    values that are not None or NaN: (NaN, NaN) without one, (mean, NaN) with one."""
+    v = np.array([np.nan if x is None else x for x in np.asarray(values, dtype=object).ravel()],
+                 dtype=np.float64)
+    _, mean, half = _p.mean_interval_95(v)
+    return mean, half

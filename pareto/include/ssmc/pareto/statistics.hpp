@@ -1,6 +1,7 @@
 #pragma once
-// Statistics of an indicator across seeds: summaries, the Mann-Whitney U (Wilcoxon rank-sum) test,
-// the Vargha-Delaney A12 effect size, and rank_groups(), which applies them per (scenario, solver).
+// Statistics of an indicator across seeds: summaries, the Student-t interval of a mean, the
+// Mann-Whitney U (Wilcoxon rank-sum) test, the Vargha-Delaney A12 effect size, and rank_groups(),
+// which applies them per (scenario, solver).
 #include <cstddef>
 #include <span>
 #include <string>
@@ -25,6 +26,20 @@ struct Summary {
 };
 // Throws on empty input or NaN values (infinite values are allowed and propagate).
 Summary summarise(std::span<const double> values);
+
+// Half-width of the two-sided 95 % Student-t confidence interval of a mean of n values with sample
+// standard deviation `std`: t(0.975, n - 1) std / sqrt(n). NaN for n < 2 or a NaN std. The one
+// interval of the report tables, the notebooks and the scripts (bound as ssmc.pareto).
+double confidence_half_width_95(double std, std::size_t n);
+
+struct MeanInterval {
+  std::size_t count = 0;    // the values that are not NaN
+  double mean = 0.0;        // NaN without a value
+  double half_width = 0.0;  // confidence_half_width_95; NaN for fewer than 2 values
+};
+// The mean of the values that are not NaN (a missing run's metric) with its 95 % half-width, as
+// summarise() and confidence_half_width_95 give them.
+MeanInterval mean_interval_95(std::span<const double> values);
 
 // Mid-ranks (1-based, ties share the average rank).
 std::vector<double> mid_ranks(std::span<const double> values);
