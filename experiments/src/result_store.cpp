@@ -3,11 +3,13 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <chrono>
 #include <ctime>
 #include <fstream>
+#include <limits>
 #include <system_error>
 #include <vector>
 
@@ -605,12 +607,209 @@ std::vector<StoredTrajectory> ResultStore::trajectories(const std::string& exper
   return out;
 }
 
-std::vector<StoredMetricRow> ResultStore::metric_rows() {
+namespace {
+
+struct ColumnSpec {
+  const char* name;
+  ColumnType type;
+};
+
+struct TableSpec {
+  const char* name;
+  std::vector<ColumnSpec> columns;  // as read, in schema order
+  const char* order;
+  bool of_run;  // the rows of runs' results: also filtered by the run's columns (through runs)
+};
+
+constexpr ColumnType integer = ColumnType::integer, seed_type = ColumnType::unsigned_integer,
+                     real = ColumnType::real, text = ColumnType::text,
+                     boolean = ColumnType::boolean;
+
+const std::vector<TableSpec>& table_specs() {
+  static const std::vector<TableSpec> specs{
+      {"experiments",
+       {{"experiment", text},
+        {"study", text},
+        {"variant", text},
+        {"description", text},
+        {"definition", text},
+        {"run_count", integer},
+        {"registered_at", text}},
+       "t.experiment",
+       false},
+      {"cells",
+       {{"experiment", text},
+        {"parameters_hash", text},
+        {"parameters", text},
+        {"scenario_hash", text},
+        {"scenario", text}},
+       "t.experiment, t.parameters_hash",
+       false},
+      // In the order the runs were stored (a rerun of a failed run is stored anew).
+      {"runs",
+       {{"run_key", text},
+        {"experiment", text},
+        {"parameters_hash", text},
+        {"solver", text},
+        {"kind", text},
+        {"name", text},
+        {"options", text},
+        {"seed", seed_type},
+        {"scenario_hash", text},
+        {"status", text},
+        {"error", text},
+        {"started_at", text},
+        {"finished_at", text},
+        {"wall_s", real},
+        {"host", text},
+        {"worker", text}},
+       "t.rowid",
+       false},
+      {"metrics", {{"run_key", text}, {"name", text}, {"value", real}}, "t.run_key, t.name", true},
+      {"evaluations",
+       {{"run_key", text},
+        {"idx", integer},
+        {"episode", integer},
+        {"step", integer},
+        {"f1_secrecy_bps_hz", real},
+        {"f2_energy_j", real}},
+       "t.run_key, t.idx",
+       true},
+      {"curves",
+       {{"run_key", text},
+        {"curve", text},
+        {"x_name", text},
+        {"idx", integer},
+        {"x", real},
+        {"y", real}},
+       "t.run_key, t.curve, t.idx",
+       true},
+      {"fronts",
+       {{"run_key", text},
+        {"idx", integer},
+        {"f1_secrecy_bps_hz", real},
+        {"f2_energy_j", real},
+        {"feasible", boolean},
+        {"weight", real},
+        {"extras", text}},
+       "t.run_key, t.idx",
+       true},
+      {"trajectories", {{"run_key", text}, {"csv", text}}, "t.run_key", true},
+  };
+  return specs;
+}
+
+// The run's columns that the tables of its results are filtered on, and every column of runs
+// that the results table (metric_rows) is.
+const std::vector<ColumnSpec> run_filters{{"experiment", text}, {"solver", text},
+                                          {"kind", text},       {"seed", seed_type},
+                                          {"status", text},     {"parameters_hash", text}};
+
+// The extras that ssmc writes into a front row (pareto::played_front_point, the offline modes),
+// with their types; read_table gives each its column even where no row has it.
+const std::vector<ColumnSpec> front_extras{{"violation_share", real},
+                                           {"hard_violation_slots", real},
+                                           {"slots", real},
+                                           {"episodes", real},
+                                           {"mode", text},
+                                           {"label", text},
+                                           {"status", text},
+                                           {"outcome", text},
+                                           {"iterations", real},
+                                           {"evaluations", real},
+                                           {"seconds", real},
+                                           {"violation", real},
+                                           {"decision", text}};
+
+const TableSpec& table_spec(const std::string& table) {
+  for (const auto& spec : table_specs())
+    if (table == spec.name) return spec;
+  std::string known;
+  for (const auto& spec : table_specs())
+    known += (known.empty() ? "" : ", ") + std::string(spec.name);
+  throw std::invalid_argument(
+      fmt::format("unknown table '{}' of the result store (tables: {})", table, known));
+}
+
+const ColumnSpec* find_column(const std::vector<ColumnSpec>& columns, const std::string& name) {
+  for (const auto& c : columns)
+    if (name == c.name) return &c;
+  return nullptr;
+}
+
+using AllowedColumns = std::vector<std::pair<const char*, const std::vector<ColumnSpec>*>>;
+
+std::vector<std::string> names_of(const AllowedColumns& allowed) {
+  std::vector<std::string> names;
+  for (const auto& [alias, columns] : allowed)
+    for (const auto& c : *columns)
+      if (std::find(names.begin(), names.end(), c.name) == names.end()) names.push_back(c.name);
+  return names;
+}
+
+// What a table is filtered on: its own columns, then (for a run's results) the run's.
+AllowedColumns allowed_filters(const TableSpec& spec) {
+  AllowedColumns allowed{{"t", &spec.columns}};
+  if (spec.of_run) allowed.push_back({"r", &run_filters});
+  return allowed;
+}
+
+bool is_integer(ColumnType type) {
+  return type != ColumnType::real && type != ColumnType::text;
+}
+
+// " AND alias.column = ?k" for each filter, checked against the columns it may name; the values
+// are bound by bind_filters in the same order.
+std::string where_clause(const std::string& table, const TableFilters& filters,
+                         const AllowedColumns& allowed) {
+  std::string sql;
+  int index = 1;
+  for (const auto& [name, value] : filters) {
+    const ColumnSpec* column = nullptr;
+    const char* alias = nullptr;
+    for (const auto& [a, columns] : allowed)
+      if ((column = find_column(*columns, name))) {
+        alias = a;
+        break;
+      }
+    if (!column) {
+      std::string known;
+      for (const auto& name_of : names_of(allowed)) known += (known.empty() ? "" : ", ") + name_of;
+      throw std::invalid_argument(
+          fmt::format("no filter '{}' on the {} table (filters: {})", name, table, known));
+    }
+    const bool integer_value = std::holds_alternative<std::int64_t>(value);
+    if (integer_value != is_integer(column->type))
+      throw std::invalid_argument(
+          fmt::format("filter '{}' on the {} table: expected {}", name, table,
+                      is_integer(column->type) ? "an integer" : "a string"));
+    sql += fmt::format(" AND {}.{} = ?{}", alias, column->name, index++);
+  }
+  return sql;
+}
+
+void bind_filters(detail::Statement& st, const TableFilters& filters) {
+  int index = 1;
+  for (const auto& [name, value] : filters) {
+    if (const auto* i = std::get_if<std::int64_t>(&value))
+      st.bind(index++, *i);
+    else
+      st.bind(index++, std::string_view(std::get<std::string>(value)));
+  }
+}
+
+}  // namespace
+
+std::vector<StoredMetricRow> ResultStore::metric_rows(const TableFilters& filters) {
+  const auto& runs = table_spec("runs").columns;
   auto st = db_.prepare(
       "SELECT r.experiment, r.run_key, r.solver, r.kind, r.name, r.seed, r.status, r.wall_s, "
       "r.options, c.parameters, m.name, m.value FROM runs r LEFT JOIN cells c ON c.experiment = "
       "r.experiment AND c.parameters_hash = r.parameters_hash LEFT JOIN metrics m ON m.run_key = "
-      "r.run_key ORDER BY r.experiment, r.solver, r.seed, r.run_key, m.name");
+      "r.run_key WHERE 1" +
+      where_clause("results", filters, {{"r", &runs}}) +
+      " ORDER BY r.experiment, r.solver, r.seed, r.run_key, m.name");
+  bind_filters(st, filters);
   std::vector<StoredMetricRow> out;
   while (st.step()) {
     StoredMetricRow row;
@@ -628,6 +827,105 @@ std::vector<StoredMetricRow> ResultStore::metric_rows() {
     row.value = st.real(11);
     out.push_back(std::move(row));
   }
+  return out;
+}
+
+std::vector<std::string> ResultStore::table_names() {
+  std::vector<std::string> names;
+  for (const auto& spec : table_specs()) names.push_back(spec.name);
+  return names;
+}
+
+std::vector<std::string> ResultStore::filter_names(const std::string& table) {
+  if (table == "results") return names_of({{"r", &table_spec("runs").columns}});
+  return names_of(allowed_filters(table_spec(table)));
+}
+
+namespace {
+
+double extra_number(const std::string& key, const std::string& value) {
+  if (value.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::size_t used = 0;
+  double number = 0.0;
+  try {
+    number = std::stod(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != value.size())
+    throw std::invalid_argument(
+        fmt::format("front extra '{}' holds '{}', not a number", key, value));
+  return number;
+}
+
+// The fronts' extras column (a JSON object of text per row) as one column per extra: the
+// declared ones in their order and type, then any other, by name, as text.
+void expand_front_extras(StoredTable& table) {
+  auto at = std::find_if(table.columns.begin(), table.columns.end(),
+                         [](const StoredColumn& c) { return c.name == "extras"; });
+  std::vector<nlohmann::json> rows;
+  rows.reserve(table.rows);
+  std::set<std::string> others;
+  for (const auto& extras : at->texts) {
+    rows.push_back(nlohmann::json::parse(extras.value_or("{}")));
+    for (auto it = rows.back().begin(); it != rows.back().end(); ++it)
+      if (!find_column(front_extras, it.key())) others.insert(it.key());
+  }
+  std::vector<ColumnSpec> specs = front_extras;
+  for (const auto& name : others) specs.push_back({name.c_str(), text});
+  std::vector<StoredColumn> columns;
+  for (const auto& spec : specs) {
+    StoredColumn c{spec.name, spec.type, {}, {}, {}};
+    for (const auto& row : rows) {
+      const auto it = row.find(spec.name);
+      const std::optional<std::string> value =
+          it == row.end() ? std::nullopt : std::optional(it->get<std::string>());
+      if (spec.type == real)
+        c.reals.push_back(value ? extra_number(spec.name, *value)
+                                : std::numeric_limits<double>::quiet_NaN());
+      else
+        c.texts.push_back(value);
+    }
+    columns.push_back(std::move(c));
+  }
+  at = table.columns.erase(at);
+  table.columns.insert(at, std::make_move_iterator(columns.begin()),
+                       std::make_move_iterator(columns.end()));
+}
+
+}  // namespace
+
+StoredTable ResultStore::read_table(const std::string& table, const TableFilters& filters) {
+  const TableSpec& spec = table_spec(table);
+  std::string columns;
+  for (const auto& c : spec.columns)
+    columns += fmt::format("{}t.{}", columns.empty() ? "" : ", ", c.name);
+  // The run's table only where a filter names one of the run's columns.
+  const bool by_run = std::any_of(filters.begin(), filters.end(), [&](const auto& filter) {
+    return !find_column(spec.columns, filter.first) && find_column(run_filters, filter.first);
+  });
+  const std::string sql =
+      fmt::format("SELECT {} FROM {} t{} WHERE 1{} ORDER BY {}", columns, spec.name,
+                  spec.of_run && by_run ? " JOIN runs r ON r.run_key = t.run_key" : "",
+                  where_clause(table, filters, allowed_filters(spec)), spec.order);
+  auto st = db_.prepare(sql);
+  bind_filters(st, filters);
+  StoredTable out{spec.name, 0, {}};
+  for (const auto& c : spec.columns) out.columns.push_back({c.name, c.type, {}, {}, {}});
+  while (st.step()) {
+    for (std::size_t k = 0; k < out.columns.size(); ++k) {
+      StoredColumn& c = out.columns[k];
+      const int column = static_cast<int>(k);
+      if (c.type == real)
+        c.reals.push_back(st.real(column));
+      else if (c.type == text)
+        c.texts.push_back(st.is_null(column) ? std::nullopt : std::optional(st.text(column)));
+      else
+        c.integers.push_back(st.integer(column));
+    }
+    ++out.rows;
+  }
+  if (table == "fronts") expand_front_extras(out);
   return out;
 }
 

@@ -15,13 +15,14 @@ _FIXED = ("solver", "scenario", "seed", "weight")
 
 def _numeric_extras(frame, extras):
     # Extras are text in the front format; columns whose every present value is a number become
-    # numbers (float64), the others stay text.
+    # float64 (also when every value is an integer, so a column's dtype does not change with the
+    # values), the others stay text.
     for name in extras:
         values = frame[name]
         present = values.dropna()
         converted = _pandas().to_numeric(present, errors="coerce")
         if len(present) and not converted.isna().any():
-            frame[name] = _pandas().to_numeric(values)
+            frame[name] = _pandas().to_numeric(values).astype("float64")
     return frame
 
 
@@ -68,14 +69,19 @@ def _flatten(prefix: str, value, out: dict) -> None:
         out[prefix] = value
 
 
-def read_results(db):
-    """The runs of a result store (docs/experiments.md), tidy: one row per run and metric with
-    columns experiment, run_key, solver, kind, name, seed, status, wall_s, the scenario grid
-    point's parameters and the run's options (one column each; nested tables as dotted names),
-    metric and value. A failed run has one row with metric None. The file is opened through the
-    C++ ResultStore, so a foreign, newer or damaged file is refused with its message."""
+TABLES = ("results", "experiments", "cells", "runs", "metrics", "evaluations", "curves", "fronts",
+          "trajectories")
+
+
+def open_results(db):
+    """An open result store (ssmc.ResultStore) for many read_results calls: the store's checks
+    (an ssmc result store of this schema version, not damaged: ResultStoreError, a ValueError,
+    with the CLI's message) run once, here, instead of at every call with a path."""
+    return db if isinstance(db, _core.ResultStore) else _core.ResultStore(os.fspath(db))
+
+
+def _results_frame(raw):
     pd = _pandas()
-    raw = _core._read_results(os.fspath(db))
     frame = pd.DataFrame({k: v for k, v in raw.items() if k not in ("options", "parameters")})
     frame["seed"] = frame["seed"].astype("uint64")
     fixed = set(frame.columns)
@@ -92,3 +98,39 @@ def read_results(db):
         head = frame.drop(columns=["metric", "value"])
         frame = pd.concat([head, extras, frame[["metric", "value"]]], axis=1)
     return frame
+
+
+def _table_frame(columns: dict):
+    # Each column with the dtype of its store column (int64, uint64, float64, bool, object), so an
+    # empty selection or one whose floats are all integers keeps the same dtypes.
+    pd = _pandas()
+    return pd.DataFrame({name: pd.Series(values, dtype=dtype)
+                         for name, (dtype, values) in columns.items()})
+
+
+def read_results(db, table: str = "results", **filters):
+    """One table of a result store (docs/experiments.md) as a tidy DataFrame (docs/python.md lists
+    every table's columns and dtypes).
+
+    `db` is a path or an open store (open_results). `table` is "results" (the default: one row per
+    run and metric with columns experiment, run_key, solver, kind, name, seed, status, wall_s, the
+    scenario grid point's parameters and the run's options, one column each, nested tables as
+    dotted names, then metric and value; a run without metrics has one row with metric None) or one
+    of the store's tables: experiments, cells, runs, metrics, evaluations, curves, fronts,
+    trajectories. Every column has the dtype of the store's column, whatever the values. `filters`
+    keep the rows equal to each given value, e.g. read_results(db, "curves", experiment="comparison",
+    curve="secrecy_per_slot"): a table's own columns and, for a run's results, the run's experiment,
+    solver, kind, seed, status and parameters_hash (ssmc.result_filters(table) lists them). The file
+    is opened through the C++ ResultStore, so a foreign, newer or damaged file is refused with its
+    message."""
+    if table not in TABLES:
+        raise ValueError(f"unknown table {table!r} of the result store (tables: {', '.join(TABLES)})")
+    store = open_results(db)
+    if table == "results":
+        return _results_frame(store._results(filters))
+    return _table_frame(store._table(table, filters))
+
+
+def result_filters(table: str = "results") -> list:
+    """The columns read_results(db, table, ...) can filter on."""
+    return list(_core._filter_names(table))

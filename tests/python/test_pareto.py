@@ -89,6 +89,9 @@ class Fronts(unittest.TestCase):
         back = ssmc.read_front(path)
         self.assertTrue(back.equals(ssmc.front_frame([row])))
         self.assertEqual(back["episodes"].iloc[0], 2)
+        # Numeric extras are float64 even where every value is an integer (or 0).
+        for name in ("episodes", "slots", "hard_violation_slots", "violation_share"):
+            self.assertEqual(back[name].dtype, np.float64, name)
 
 
 if __name__ == "__main__":

@@ -12,6 +12,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "ssmc/experiments/cell.hpp"
@@ -114,6 +115,37 @@ struct StoredMetricRow {
   double value = 0.0;
 };
 
+// One table of the store as typed columns (ResultStore::read_table): the Python module's reader
+// turns it into a DataFrame with these types, whatever the values, so a column's type never
+// depends on its content. NULL reads as NaN in a real column and as no value in a text column.
+enum class ColumnType {
+  integer,
+  unsigned_integer,  // a seed: stored as SQLite's signed 64 bits, read back as the uint64 it was
+  real,
+  text,
+  boolean,
+};
+
+struct StoredColumn {
+  std::string name;
+  ColumnType type = ColumnType::text;
+  std::vector<std::int64_t> integers;  // the integer types and boolean (0 or 1)
+  std::vector<double> reals;
+  std::vector<std::optional<std::string>> texts;
+};
+
+struct StoredTable {
+  std::string name;
+  std::size_t rows = 0;
+  std::vector<StoredColumn> columns;
+};
+
+// Equality filters of read_table, by column name: a table's own columns and, for the tables of a
+// run's results (metrics, evaluations, curves, fronts, trajectories), the run's experiment,
+// solver, kind, seed, status and parameters_hash. An integer matches an integer column, a string
+// a text one.
+using TableFilters = std::map<std::string, std::variant<std::int64_t, std::string>>;
+
 class ResultStore {
  public:
   // For writing. Creates the database when `path` does not exist (atomically: built beside it,
@@ -152,7 +184,20 @@ class ResultStore {
   std::vector<StoredEvaluation> evaluations(const std::string& experiment);
   std::vector<StoredTrajectory> trajectories(const std::string& experiment);
   // Every run of every experiment (any status), ordered by experiment, solver, seed, run, metric.
-  std::vector<StoredMetricRow> metric_rows();
+  // `filters` (the runs table's columns) keep only the matching runs.
+  std::vector<StoredMetricRow> metric_rows(const TableFilters& filters = {});
+
+  // The tables read_table reads, in schema order: experiments, cells, runs, metrics,
+  // evaluations, curves, fronts, trajectories.
+  static std::vector<std::string> table_names();
+  // The columns a table can be filtered on (read_table's `filters`).
+  static std::vector<std::string> filter_names(const std::string& table);
+  // Every row of `table` that matches every filter, in a fixed order: experiments and cells by
+  // key, runs in the order they were stored, a run's results by run key and index. The fronts'
+  // extras (a JSON object of text in the file) become columns: the extras ssmc writes always,
+  // as numbers or text as declared in result_store.cpp, then any other extra found, as text.
+  // Throws std::invalid_argument for an unknown table or filter.
+  StoredTable read_table(const std::string& table, const TableFilters& filters = {});
 
   detail::Connection& connection() { return db_; }
   const std::filesystem::path& path() const { return db_.path(); }
