@@ -13,7 +13,8 @@ jobs=$(nproc)
 phase() { echo "main job: $1 took $((SECONDS - started)) s"; started=$SECONDS; }
 started=$SECONDS
 cmake --preset release > /dev/null
-cmake --build --preset release -j"$jobs" --target ssmc
+# The program, and the Python module the figures' notebooks read the store with.
+cmake --build --preset release -j"$jobs" --target ssmc ssmc_python
 phase "build"
 ssmc=build/release/experiments/ssmc
 out=out/main-job

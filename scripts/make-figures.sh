@@ -8,6 +8,8 @@
 # A study missing from DB is not a failure: its notebook says how to produce it and draws nothing.
 # SSMC_READING=alice_cancels draws the paper variant's runs under the second reading of the jamming
 # at Alice (default: printed; docs/reproduction.md).
+# The notebooks read the store through the ssmc Python module (target ssmc_python): that of the
+# build folder SSMC_PYTHON names (its python/ folder), by default build/release/python.
 # Exit status 1 when a notebook failed to execute, 2 on wrong usage.
 set -euo pipefail
 if [ $# -lt 2 ]; then
@@ -22,6 +24,12 @@ if [ ! -f "$db" ]; then
   echo "make-figures: $db: no such result database (create one with: ssmc sweep experiments/studies/comparison.toml --quick --db $db)" >&2
   exit 2
 fi
+module="$(realpath -m "${SSMC_PYTHON:-$here/build/release/python}")"
+if ! compgen -G "$module/ssmc/_core*.so" > /dev/null; then
+  echo "make-figures: no ssmc Python module in $module (ssmc/_core*.so); build it with: cmake --build --preset release --target ssmc_python (or set SSMC_PYTHON to another build's python folder)" >&2
+  exit 2
+fi
+export PYTHONPATH="$module${PYTHONPATH:+:$PYTHONPATH}"
 if [ $# -gt 0 ]; then notebooks=("$@"); else notebooks=("$here"/notebooks/*.ipynb); fi
 # An export's compressed database (scripts/export-results.sh): read from a decompressed copy.
 unpacked=""

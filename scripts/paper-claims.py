@@ -25,26 +25,35 @@ Usage: scripts/paper-claims.py DB [--experiment comparison:paper]
        scripts/paper-claims.py DB --experiment pmax_sweep:paper --sweep uav_model.power_max_dbm
        scripts/paper-claims.py DB --experiment i0_sweep:paper --sweep radio.interference_limit_dbm
        scripts/paper-claims.py DB --experiment hyperparameters:paper --hyperparameters
-Runs on Debian's /usr/bin/python3 (pandas, scipy).
+Runs on Debian's /usr/bin/python3 (pandas, scipy) with the ssmc Python module (target ssmc_python)
+of the build folder SSMC_PYTHON names (its python/ folder), by default build/release/python, as
+scripts/make-figures.sh: it reads the database through ssmc.read_results and takes its intervals
+from ssmc.pareto, the report's.
 """
 import argparse
 import json
-import sqlite3
+import os
+import pathlib
 import sys
 
 import pandas as pd
 from scipy import stats
 
+_MODULE = pathlib.Path(os.environ.get("SSMC_PYTHON") or
+                       pathlib.Path(__file__).resolve().parents[1] / "build/release/python")
+if not list(_MODULE.glob("ssmc/_core*.so")):
+    sys.exit(f"paper-claims: no ssmc Python module in {_MODULE} (ssmc/_core*.so); build it with: "
+             "cmake --build --preset release --target ssmc_python (or set SSMC_PYTHON to another "
+             "build's python folder)")
+sys.path.insert(0, str(_MODULE))
+import ssmc  # noqa: E402
+
 REFERENCES = ("optimal", "non_uav")
 
 
 def interval(values):
-    values = pd.Series(values).dropna()
-    n = len(values)
-    mean = values.mean()
-    if n < 2:
-        return mean, float("nan"), float("nan")
-    half = stats.t.ppf(0.975, n - 1) * values.std(ddof=1) / n ** 0.5
+    """(mean, lo, hi) of the report's 95 % Student-t interval; lo and hi NaN below two values."""
+    mean, half = ssmc.pareto.mean_interval(pd.Series(values, dtype="float64").to_numpy())
     return mean, mean - half, mean + half
 
 
@@ -57,9 +66,7 @@ def interval_text(c, digits):
 
 def curve(db, name, experiment):
     """One stored curve of every run of the experiment (the curves table holds every study's)."""
-    return pd.read_sql_query(
-        "SELECT c.run_key, c.idx, c.y FROM curves c JOIN runs r ON r.run_key = c.run_key "
-        "WHERE c.curve = ? AND r.experiment = ?", db, params=(name, experiment))
+    return ssmc.read_results(db, "curves", curve=name, experiment=experiment)[["run_key", "idx", "y"]]
 
 
 def reading_of(parameters):
@@ -147,15 +154,19 @@ def main():
     parser.add_argument("--hyperparameters", action="store_true",
                         help="the hyper-parameters study's claims (fig:compare2)")
     args = parser.parse_args()
-    db = sqlite3.connect(f"file:{args.database}?mode=ro", uri=True)
-    runs = pd.read_sql_query(
-        "SELECT r.run_key, r.solver, r.kind, r.seed, c.parameters FROM runs r JOIN cells c "
-        "ON c.experiment = r.experiment AND c.parameters_hash = r.parameters_hash "
-        "WHERE r.experiment = ? AND r.status = 'done'", db, params=(args.experiment,))
+    try:
+        db = ssmc.open_results(args.database)
+    except ValueError as e:  # missing, foreign, newer or damaged: the store's own message
+        sys.exit(f"paper-claims: {e}")
+    runs = ssmc.read_results(db, "runs", experiment=args.experiment, status="done")
+    cells = ssmc.read_results(db, "cells", experiment=args.experiment)
+    runs = runs[["run_key", "solver", "kind", "seed", "parameters_hash"]].astype({"seed": "int64"})
+    runs = runs.merge(cells[["parameters_hash", "parameters"]], on="parameters_hash").drop(
+        columns="parameters_hash")
     if runs.empty:
         sys.exit(f"{args.database}: no finished run of {args.experiment}")
     runs["reading"] = runs.parameters.map(reading_of)
-    metrics = pd.read_sql_query("SELECT run_key, name, value FROM metrics", db)
+    metrics = ssmc.read_results(db, "metrics")
     wide = metrics.pivot_table(index="run_key", columns="name", values="value").reset_index()
     runs = runs.merge(wide, on="run_key", how="left")
     if args.sweep:

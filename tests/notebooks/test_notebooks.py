@@ -22,7 +22,7 @@ import time
 import tomllib
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
-from checks import check, failures, run  # noqa: E402
+from checks import check, failures, python_module, run, with_module  # noqa: E402
 
 STUDIES = ["secrecy_episode", "comparison", "pmax_sweep", "i0_sweep", "appendix_a_two_uavs",
            "appendix_b_trajectories", "appendix_c_constraints", "appendix_d_latency",
@@ -131,7 +131,7 @@ def make_figures(args, db, out: pathlib.Path, notebooks) -> subprocess.Completed
     if out.exists():
         shutil.rmtree(out)
     r = run(["bash", args.source / "scripts/make-figures.sh", db, out] +
-            [args.source / "notebooks" / f"{n}.ipynb" for n in notebooks])
+            [args.source / "notebooks" / f"{n}.ipynb" for n in notebooks], env=with_module(args.ssmc))
     print(r.stdout[-4000:])
     if r.returncode != 0:
         print(r.stderr[-4000:])
@@ -205,6 +205,7 @@ def every_notebook(args) -> None:
           "index.html links the figures")
     # The sweep figures name the comparison's methods that a sweep did not run (one name per
     # solver, its offline modes folded), so an absent method reads as not run.
+    python_module(args.ssmc)
     sys.path.insert(0, str(args.source / "notebooks"))
     import ssmc_plots
     store = ssmc_plots.Store(db)
@@ -239,6 +240,7 @@ def hypervolume_matches_report(args) -> None:
     check(runs_csv is not None, "ssmc report wrote hypervolume/runs.csv")
     if runs_csv is None:
         return
+    python_module(args.ssmc)
     sys.path.insert(0, str(args.source / "notebooks"))
     import ssmc_plots
     study = ssmc_plots.Store(db).study("comparison")

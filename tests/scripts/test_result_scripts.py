@@ -26,7 +26,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
-from checks import check, failures, run  # noqa: E402
+from checks import check, failures, run, with_module  # noqa: E402
 
 
 def table_rows(text: str, first_header: str) -> list:
@@ -79,7 +79,8 @@ def same_interval(printed, runs: int, mean: float, ci95: float, digits: int) -> 
 
 
 def claims(args, *extra) -> subprocess.CompletedProcess:
-    r = run(["/usr/bin/python3", args.source / "scripts/paper-claims.py", args.db, *extra])
+    r = run(["/usr/bin/python3", args.source / "scripts/paper-claims.py", args.db, *extra],
+            env=with_module(args.ssmc))
     if r.returncode != 0:
         print(r.stderr[-3000:])
     return r
@@ -263,7 +264,7 @@ def export_results(args) -> None:
         if figures.exists():
             shutil.rmtree(figures)
         r = run(["bash", args.source / "scripts/make-figures.sh", xz, figures,
-                 args.source / "notebooks/pmax_sweep.ipynb"])
+                 args.source / "notebooks/pmax_sweep.ipynb"], env=with_module(args.ssmc))
         check(r.returncode == 0 and (figures / "figures/pmax_sweep.png").is_file(),
               "make-figures.sh redraws the P_max figure from the xz export alone")
     check("xz-compressed" in (out / "PROVENANCE.md").read_text(), "PROVENANCE.md says the copy is compressed")
