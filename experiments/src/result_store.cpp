@@ -705,8 +705,8 @@ const std::vector<ColumnSpec> run_filters{{"experiment", text}, {"solver", text}
                                           {"kind", text},       {"seed", seed_type},
                                           {"status", text},     {"parameters_hash", text}};
 
-// The extras that ssmc writes into a front row (pareto::played_front_point, the offline modes),
-// with their types; read_table gives each its column even where no row has it.
+// The extras that ssmc writes into a front row (ssmc::played_front_point, lib/played_point.hpp, the
+// offline modes), with their types; read_table gives each its column even where no row has it.
 const std::vector<ColumnSpec> front_extras{{"violation_share", real},
                                            {"hard_violation_slots", real},
                                            {"slots", real},

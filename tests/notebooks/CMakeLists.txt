@@ -1,7 +1,8 @@
 # The study notebooks executed headless (scripts/make-figures.sh) on databases that the ssmc program
 # writes with the quick sweeps: every notebook runs, every expected figure exists, a missing study
 # is one clear message, and the figures' hypervolumes equal `ssmc report`'s (docs/notebooks.md).
-if(TARGET ssmc)
+# They draw through the ssmc Python module (scripts/make-figures.sh), so they need it built.
+if(TARGET ssmc AND TARGET ssmc_python)
   set(ssmc_notebook_test ${CMAKE_CURRENT_SOURCE_DIR}/test_notebooks.py)
   set(ssmc_notebook_work ${CMAKE_CURRENT_BINARY_DIR}/work)
   foreach(case quick_database every_notebook hypervolume_matches_report missing_study

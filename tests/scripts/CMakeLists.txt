@@ -1,6 +1,7 @@
 # The scripts that turn a result database into the repository's results (scripts/paper-claims.py,
 # scripts/export-results.sh), run on the quick sweeps' database of the notebooks' fixture.
-if(TARGET ssmc)
+# They draw through the ssmc Python module (scripts/make-figures.sh), so they need it built.
+if(TARGET ssmc AND TARGET ssmc_python)
   foreach(case paper_claims export_results)
     add_test(NAME scripts.${case}
              COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_result_scripts.py
