@@ -95,6 +95,15 @@ TEST_CASE("bad scenarios are refused with the key, the value and the rule", "[sc
     CHECK_THAT(error_of("[[satellite]]\naltitude_m = -900000\n"),
                Contains("satellite[0].altitude_m = -900000") && Contains("[100000, 100000000]"));
   }
+  SECTION("a hull that cannot float at its draft") {
+    // 80 kg in 1025 kg/m^3 displaces 0.078 m^3; 2 x 0.03 x 0.195 m holds 0.0117 m^3.
+    const auto e = error_of("[vessel_model]\nbeam = 0.03\n");
+    CHECK_THAT(e, Contains("vessel_model.mass = 80") && Contains("water_density = 1025") &&
+                      Contains("beam") && Contains("block coefficient above 1"));
+    CHECK_THAT(error_of("[vessel_model]\nwater_density = 100\n"),
+               Contains("vessel_model.water_density = 100") && Contains("cannot float"));
+    CHECK(error_of("[vessel_model]\nbeam = 0.25\n") == "no error");  // C_b = 0.80
+  }
   SECTION("z_min > z_max") {
     CHECK_THAT(error_of("[region]\nz_min_m = 80\nz_max_m = 60\n"),
                Contains("z_min_m = 80") && Contains("z_max_m = 60") && Contains("<="));

@@ -105,6 +105,10 @@ void draw_inside_the_simple_rules(ssmc::Rng& rng, ssmc::Scenario& s) {
     u.z_m = rng.uniform(r.z_min_m, r.z_max_m);
   }
   sort_pair(s.vessel_model.draft, s.vessel_model.length);
+  // The hull floats at its draft: m / rho within L B T (VesselParameters::validate).
+  auto& hull = s.vessel_model;
+  if (!(hull.mass / hull.water_density <= hull.length * hull.beam * hull.draft))
+    hull.water_density = 2.0 * hull.mass / (hull.length * hull.beam * hull.draft);
   auto& c = s.route_controller;
   if (!(c.acceptance_radius < 4.0 * c.lookahead_distance))
     c.acceptance_radius =

@@ -80,6 +80,18 @@ void VesselParameters::validate() const {
     throw ssmc::ScenarioError(fmt::format(
         "vessel_model.draft = {} and vessel_model.length = {}: draft must be smaller than length",
         draft, length));
+  // Archimedes: the hull floats at `draft` by displacing its mass of water, m / rho, and no hull
+  // of this length, beam and draft displaces more than the box L B T around it (block
+  // coefficient C_b <= 1). The Otter's defaults give C_b = 0.185 (its two pontoons).
+  const double displaced_m3 = mass / water_density;
+  const double box_m3 = length * beam * draft;
+  if (!(displaced_m3 <= box_m3))
+    throw ssmc::ScenarioError(fmt::format(
+        "vessel_model.mass = {} with vessel_model.water_density = {} displaces {:.4g} m^3, more "
+        "than the box vessel_model.length x beam x draft = {} x {} x {} = {:.4g} m^3: a hull "
+        "cannot float at that draft (block coefficient above 1); use a lighter hull, denser water "
+        "or larger dimensions",
+        mass, water_density, displaced_m3, length, beam, draft, box_m3));
 }
 
 void RouteControllerParameters::describe(ssmc::FieldList& f) {

@@ -57,9 +57,9 @@ struct VesselParameters {
   double metacentric_height_roll = 1.23250;
   double metacentric_height_pitch = 3.11126;
 
-  // Geometry and constants. No model reads beam or water_density (the hydrostatics above are
-  // given as coefficients); they describe the hull and stay because the canonical scenario text,
-  // and with it every scenario_hash that keys stored results, contains them.
+  // Geometry and constants. The hydrostatics above are given as coefficients; beam and
+  // water_density enter the check that the hull can float at its draft (validate(): m / rho must
+  // fit in L B T).
   double length = 2.0;
   double beam = 1.08;
   double draft = 0.195122;
