@@ -9,6 +9,7 @@
 #include <optional>
 #include <ostream>
 #include <set>
+#include <stdexcept>
 #include <string_view>
 
 #include "ssmc/atomic_file.hpp"
@@ -501,6 +502,17 @@ void write_report(const fs::path& database, const fs::path& out_dir, const Repor
   std::vector<std::string> experiments = options.experiments;
   if (experiments.empty())
     for (const auto& s : store.status()) experiments.push_back(s.experiment);
+  // Each experiment's folder is its name under out_dir: a name that is empty, "." or ".." after
+  // file_name (a store written by hand, or before study names were checked) would write the
+  // report into out_dir itself or beside it. Refused before anything is written.
+  for (const auto& experiment : experiments) {
+    const std::string folder = file_name(experiment);
+    if (folder.empty() || folder == "." || folder == "..")
+      throw std::invalid_argument(fmt::format(
+          "report: experiment {:?} of {}: not a plain folder name; its report folder would be "
+          "--out {} itself or the folder above it (names must not be empty, \".\" or \"..\")",
+          experiment, database.string(), out_dir.string()));
+  }
   std::string index = fmt::format("# ssmc report\n\nFrom `{}`.\n\n", database.string());
   for (const auto& s : store.status()) {
     if (std::find(experiments.begin(), experiments.end(), s.experiment) == experiments.end())

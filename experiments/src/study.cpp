@@ -141,9 +141,16 @@ void check_top_level_keys(const toml::table& root, const std::string& source) {
 void read_header(const toml::table& root, const std::string& source,
                  const std::filesystem::path& base_dir, Study& study) {
   study.name = read_string(root, "name", source, "");
-  if (study.name.empty() || study.name.find_first_of(" :/\\") != std::string::npos)
+  // The name is a folder of `ssmc report --out`: "." or ".." (or a control character) would put
+  // the report beside or into --out rather than under it.
+  const bool control = std::any_of(study.name.begin(), study.name.end(),
+                                   [](char c) { return static_cast<unsigned char>(c) < 0x20; });
+  if (study.name.empty() || study.name == "." || study.name == ".." || control ||
+      study.name.find_first_of(" :/\\") != std::string::npos)
     fail(source, "name",
-         fmt::format("'{}' must be non-empty without spaces, ':' or slashes", study.name));
+         fmt::format("{:?} must be a plain file name: non-empty, not \".\" or \"..\", without "
+                     "spaces, ':', slashes or control characters",
+                     study.name));
   if (root.contains("description"))
     study.description = read_string(root, "description", source, "");
 

@@ -234,5 +234,28 @@ expect_error "options: unknown kind" "ssmc options: 'learner' is unknown; known 
 check "options lists the scenario's sections" grep -q 'interference_limit_dbm' "$work/options.md"
 check "options lists the agent's td3 section" grep -q 'td3.policy_delay\|agent.td3' "$work/options.md"
 
+# Reliability (docs/reliability.md): nothing written outside --out, nothing of the user's
+# replaced, no crash, no conflict resolved silently.
+tree_state() { (cd "$1" && find . -print0 | LC_ALL=C sort -z | xargs -0 -I{} sh -c 'if [ -f "{}" ]; then printf "%s %s\n" "{}" "$(sha256sum < "{}")"; else printf "%s\n" "{}"; fi'); }
+# A study named "." or ".." would make `ssmc report` write into --out or above it.
+for hostile in .. . "a/b" ""; do
+  printf 'name = "%s"\nseeds = [1]\n[[solver]]\nkind = "policy"\nname = "hover"\n' "$hostile" > "$work/hostile.toml"
+  expect_error "study name '$hostile' refused" "hostile.toml: name: \"$hostile\" must be a plain file name" -- "$ssmc" sweep "$work/hostile.toml" --db "$work/hostile.db" --silent
+done
+check "refused study names: no database made" test ! -e "$work/hostile.db"
+# A store that already holds such a name (written by hand) is refused by report, which writes
+# nothing anywhere.
+mkdir -p "$work/tree/P"
+"$ssmc" sweep "$work/study.toml" --db "$work/tree/P/store.db" --silent --jobs 1 > /dev/null 2>&1
+for hostile in .. .; do
+  cp "$work/tree/P/store.db" "$work/tree/P/hostile.db"
+  sqlite3 "$work/tree/P/hostile.db" "UPDATE experiments SET experiment = '$hostile'; UPDATE cells SET experiment = '$hostile'; UPDATE runs SET experiment = '$hostile';"
+  before=$(tree_state "$work/tree")
+  expect_error "report refuses experiment '$hostile' of a store" "report: experiment \"$hostile\" of .*hostile.db: not a plain folder name" -- "$ssmc" report --db "$work/tree/P/hostile.db" --out "$work/tree/P/report"
+  check "report of experiment '$hostile': nothing written" test "$before" = "$(tree_state "$work/tree")"
+  rm -f "$work/tree/P/hostile.db"
+done
+
+
 echo "cli: $pass passed, $failures failed"
 [ "$failures" -eq 0 ]
