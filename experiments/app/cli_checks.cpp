@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <set>
@@ -29,9 +30,21 @@ bool out_of_range(const std::string& value, bool is_unsigned) {
   return errno == ERANGE;
 }
 
+// CLI11 reads an empty value of a number option as 0 (`--seed ''` would run seed 0), so an empty
+// or blank value is refused by every number option, whatever its type.
+bool blank(const std::string& value) {
+  return value.find_first_not_of(" \t") == std::string::npos;
+}
+
+std::string blank_message(const std::string& value, std::string_view expected) {
+  return fmt::format("'{}' is empty; {} is expected (leave the option out for its default)", value,
+                     expected);
+}
+
 CLI::Validator unsigned_value() {
   return CLI::Validator(
       [](std::string& value) -> std::string {
+        if (blank(value)) return blank_message(value, "a whole number >= 0");
         const auto first = value.find_first_not_of(" \t");
         if (first != std::string::npos && value[first] == '-')
           return fmt::format("{} is negative; it must be a whole number >= 0", value);
@@ -45,10 +58,40 @@ CLI::Validator unsigned_value() {
 CLI::Validator signed_value() {
   return CLI::Validator(
       [](std::string& value) -> std::string {
+        if (blank(value)) return blank_message(value, "a whole number");
         if (out_of_range(value, false))
           return fmt::format(
               "{} is out of range; it must lie in -9223372036854775808..9223372036854775807",
               value);
+        return {};
+      },
+      "");
+}
+
+// A real-valued option given nan or inf (or a number beyond double, which strtod makes inf): no
+// option of ssmc means a weight, probability, offset or reference point that is not finite, and
+// nan passes every range check (`--report-weight nan` would print nan and exit 0).
+CLI::Validator finite_value() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        if (blank(value)) return blank_message(value, "a finite number");
+        char* end = nullptr;
+        const double x = std::strtod(value.c_str(), &end);
+        if (end != value.c_str() && !std::isfinite(x))
+          return fmt::format("{} is not a finite number", value);
+        return {};
+      },
+      "");
+}
+
+// A path option given an empty value: an empty --out would write into the working folder or
+// nowhere (`ssmc train --out ''` trained and wrote nothing), an empty --scenario would read as the
+// default scenario.
+CLI::Validator non_empty_path() {
+  return CLI::Validator(
+      [](std::string& value) -> std::string {
+        if (value.empty())
+          return "'' is empty; a path is expected (leave the option out for its default)";
         return {};
       },
       "");
@@ -71,6 +114,11 @@ bool reads_a_file(const CLI::Option& option) {
   return names.count(option.get_name()) != 0 || names.count(option.get_name(true)) != 0;
 }
 
+bool takes_a_path(const CLI::Option& option) {
+  static const std::set<std::string> names{"--out", "--clairvoyant-out", "--checkpoint"};
+  return reads_a_file(option) || names.count(option.get_name()) != 0;
+}
+
 }  // namespace
 
 void add_value_checks(CLI::App& app) {
@@ -80,6 +128,9 @@ void add_value_checks(CLI::App& app) {
       option->check(unsigned_value());
     else if (type_is(*option, "INT"))
       option->check(signed_value());
+    else if (type_is(*option, "FLOAT"))
+      option->check(finite_value());
+    if (takes_a_path(*option)) option->check(non_empty_path());
     if (reads_a_file(*option)) option->check(not_a_directory());
   }
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) add_value_checks(*sub);

@@ -4,6 +4,9 @@
 //   - an unsigned integer option given a negative value: CLI11 reads "-1" with strtoull, which
 //     wraps it to 18446744073709551615 (`--seed -1`, `--jobs -1` would start one worker per cell);
 //   - an integer option given a value outside 64 bits: strtoull/strtoll saturate silently;
+//   - a number option given an empty value: CLI11 reads it as 0 (`--seed ''`, `--weight ''`);
+//   - a real-valued option given nan or inf, which passes every range check;
+//   - an empty path (--out, --db, --scenario, --checkpoint, ...): an empty --out writes nowhere;
 //   - a directory given to an option that reads a file (--scenario, --db, --study and positional
 //     FILE arguments): reading it would yield an empty file, i.e. the defaults;
 //   - a word that names no subcommand where a subcommand is required: CLI11 says only "A

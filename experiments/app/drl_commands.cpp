@@ -4,6 +4,7 @@
 //   ssmc bench inference --checkpoint DIR [--decisions N]        (decision latency, one thread)
 // (`ssmc evaluate` of a checkpoint is a cell of the experiments' registry.)
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -45,11 +46,36 @@ std::vector<std::vector<double>> tau_sweep() {
   return sweep;
 }
 
+// The agent fields the command line sets with options of its own: --set may not say otherwise,
+// as one of the two would be dropped silently (`--algo sac --set algorithm=ppo` trained PPO).
+void check_overrides_agree(const TrainArguments& a, const AgentConfig& before,
+                           const AgentConfig& after) {
+  auto refuse = [&](const char* key, const std::string& set, const std::string& option) {
+    throw std::invalid_argument(fmt::format("--set {}={} conflicts with {}: give it once, with {}",
+                                            key, set, option, option.substr(0, option.find(' '))));
+  };
+  if (after.algorithm != before.algorithm)
+    refuse("algorithm", after.algorithm, "--algo " + a.algorithm);
+  if (after.seed != before.seed)
+    refuse("seed", std::to_string(after.seed), "--seed " + std::to_string(a.seed));
+  if (!a.weight.empty() && after.weights != before.weights)
+    refuse("weights", fmt::format("{}", fmt::join(after.weights, ",")),
+           fmt::format("--weight {}", a.weight.front()));
+  if (after.weight_conditioned != before.weight_conditioned)
+    refuse("weight_conditioned", after.weight_conditioned ? "true" : "false",
+           a.weight_conditioned ? "--weight-conditioned" : "--weight-conditioned (not given)");
+}
+
 void run_train(const TrainArguments& a) {
+  if (a.environment != "ssmc" && !a.scenario.empty())
+    throw std::invalid_argument(
+        fmt::format("--scenario {} with --env {}: only the ssmc environment reads a scenario",
+                    a.scenario, a.environment));
   pin_threads();
   AgentConfig config;
   config.algorithm = a.algorithm;
   config.seed = static_cast<std::int64_t>(a.seed);
+  config.weight_conditioned = a.weight_conditioned;
   apply_environment_defaults(config, a.environment);
   // Read once: the agent's defaults and the environment come from the same scenario.
   std::optional<Scenario> scenario;
@@ -57,7 +83,9 @@ void run_train(const TrainArguments& a) {
     scenario = load_scenario_or_default(a.scenario);
     apply_scenario_defaults(config, *scenario);
   }
+  const AgentConfig before_overrides = config;
   for (const auto& o : a.overrides) apply_override(config, o);
+  check_overrides_agree(a, before_overrides, config);
   auto env = scenario ? make_ssmc_training_environment(std::move(*scenario), config)
                       : make_training_environment(a.environment, a.scenario, config);
   if (!a.weight.empty()) {
@@ -127,7 +155,15 @@ Loaded load_trained(const fs::path& checkpoint) {
   return l;
 }
 
+// The latencies are kept to sort them: 10^8 decisions (800 MB, hours of timing) is more than any
+// quantile needs.
+constexpr std::size_t kMaxDecisions = 100000000;
+
 void run_bench_inference(const std::string& checkpoint, std::size_t decisions) {
+  // No decision has no median (the quantiles read an empty vector).
+  if (decisions < 1 || decisions > kMaxDecisions)
+    throw std::invalid_argument(fmt::format(
+        "bench inference: --decisions {}: must be >= 1 and <= {}", decisions, kMaxDecisions));
   pin_threads();
   Loaded l = load_trained(checkpoint);
   std::vector<double> latencies_us;

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -137,8 +138,24 @@ void run_solve_command(const SolveArguments& a) {
                             {"hessian", a.hessian}};
   // The same key=value syntax as ssmc train --set (ssmc/option_reader.hpp); the cell kind checks
   // the values as it checks a study's.
-  for (const auto& assignment : a.settings)
-    options.merge_patch(parse_assignment(assignment, "--set"));
+  // An option with a flag of its own is given with the flag: --set would override it silently
+  // (`--set mode=planned` solved planned while the summary line said clairvoyant).
+  static const std::map<std::string, std::string> own_flags{
+      {"mode", "--mode"},
+      {"points", "--points"},
+      {"budget_evaluations", "--budget"},
+      {"population", "--population"},
+      {"max_evaluations_per_point", "--max-iterations"},
+      {"hessian", "--hessian"}};
+  for (const auto& assignment : a.settings) {
+    const nlohmann::json patch = parse_assignment(assignment, "--set");
+    for (auto it = patch.begin(); it != patch.end(); ++it)
+      if (const auto flag = own_flags.find(it.key()); flag != own_flags.end())
+        throw std::invalid_argument(
+            fmt::format("--set {}=...: {} has an option of its own; give it with {}", it.key(),
+                        it.key(), flag->second));
+    options.merge_patch(patch);
+  }
   const Cell cell = make_cell("solve", load_scenario_or_default(a.scenario), "offline", a.solver,
                               options, a.seed);
   const CellResult result = run_cell(cell);

@@ -256,6 +256,30 @@ for hostile in .. .; do
   rm -f "$work/tree/P/hostile.db"
 done
 
+# Empty and non-finite values of number options are refused, not read as 0 or passed on.
+expect_error "empty --seed" "--seed: '' is empty; a whole number >= 0 is expected" -- "$ssmc" simulate --seed '' --out "$work/x"
+expect_error "empty --violation-probability" "--violation-probability: '' is empty" -- "$ssmc" simulate --violation-probability '' --out "$work/x"
+expect_error "infinite --violation-probability" "--violation-probability: inf is not a finite number" -- "$ssmc" simulate --violation-probability inf --out "$work/x"
+expect_error "evaluate --report-weight nan" "--report-weight: nan is not a finite number" -- "$ssmc" evaluate --policy hover --episodes 1 --report-weight nan --out "$work/x"
+expect_error "empty --out of simulate" "--out: '' is empty; a path is expected" -- "$ssmc" simulate --out ''
+expect_error "empty --scenario" "--scenario: '' is empty; a path is expected" -- "$ssmc" simulate --scenario '' --out "$work/x"
+check "refused values: nothing written" test ! -e "$work/x"
+if "$ssmc" solve --help > /dev/null 2>&1; then
+  expect_error "solve --set mode" "--set mode=...: mode has an option of its own; give it with --mode" -- "$ssmc" solve --solver mopso --set mode=planned --out "$work/x"
+  expect_error "solve --set points" "give it with --points" -- "$ssmc" solve --solver mopso --set points=3 --out "$work/x"
+  check "solve --set mode: nothing written" test ! -e "$work/x"
+fi
+if "$ssmc" train --help > /dev/null 2>&1; then
+  expect_error "bench inference --decisions 0" "bench inference: --decisions 0: must be >= 1" -- "$ssmc" bench inference --checkpoint "$work/ssmc-train/checkpoint" --decisions 0
+  expect_error "bench inference --decisions ''" "--decisions: '' is empty" -- "$ssmc" bench inference --checkpoint "$work/ssmc-train/checkpoint" --decisions ''
+  expect_error "train --algo sac --set algorithm=ppo" "--set algorithm=ppo conflicts with --algo sac" -- "$ssmc" train --algo sac --set algorithm=ppo --steps 10 --out "$work/x"
+  expect_error "train --set seed against --seed" "--set seed=5 conflicts with --seed 1" -- "$ssmc" train --algo sac --set seed=5 --steps 10 --out "$work/x"
+  expect_error "train --weight ''" "--weight: '' is empty" -- "$ssmc" train --algo sac --weight '' --steps 10 --out "$work/x"
+  expect_error "train --seed ''" "--seed: '' is empty" -- "$ssmc" train --algo sac --seed '' --steps 10 --out "$work/x"
+  expect_error "train --out ''" "--out: '' is empty; a path is expected" -- "$ssmc" train --algo sac --steps 10 --out ''
+  expect_error "train --env pendulum --scenario" "--scenario /nonexistent.toml with --env pendulum: only the ssmc environment reads a scenario" -- "$ssmc" train --algo sac --env pendulum --scenario /nonexistent.toml --steps 10 --out "$work/x"
+  check "refused train options: nothing written" test ! -e "$work/x"
+fi
 
 echo "cli: $pass passed, $failures failed"
 [ "$failures" -eq 0 ]
