@@ -1,6 +1,7 @@
 // `ssmc train` and `ssmc bench inference` on ssmc::drl (commands.hpp):
 //   ssmc train --algo transsac|sac|td3|ddpg|ppo [--env ssmc|pendulum] [--scenario F] --steps N
 //              --seed S --out DIR [--resume] [--weight tau1 | --weight-conditioned] [--set k=v]...
+//              [--force]
 //   ssmc bench inference --checkpoint DIR [--decisions N]        (decision latency, one thread)
 // (`ssmc evaluate` of a checkpoint is a cell of the experiments' registry.)
 #include <fmt/format.h>
@@ -22,6 +23,7 @@
 #include "ssmc/drl/scalarisation.hpp"
 #include "ssmc/drl/threads.hpp"
 #include "ssmc/drl/trainer.hpp"
+#include "ssmc/experiments/evaluate.hpp"
 #include "ssmc/scenario.hpp"
 
 namespace ssmc::cli {
@@ -35,7 +37,7 @@ struct TrainArguments {
   std::string algorithm, environment = "ssmc", scenario, out;
   std::uint64_t steps = 50000, seed = 1, checkpoint_every = 10000;
   std::size_t eval_every = 10, eval_episodes = 10, validation_episodes = 20;
-  bool resume = false, weight_conditioned = false, no_progress = false;
+  bool resume = false, weight_conditioned = false, no_progress = false, force = false;
   std::vector<double> weight;  // tau_1, at most one
   std::vector<std::string> overrides;
 };
@@ -44,6 +46,35 @@ std::vector<std::vector<double>> tau_sweep() {
   std::vector<std::vector<double>> sweep;
   for (int k = 0; k <= 10; ++k) sweep.push_back(two_objective_weights(k / 10.0));
   return sweep;
+}
+
+// A folder a training wrote: the trainer publishes DIR/checkpoint and DIR/best whole, each with
+// its trainer.json (DIR/checkpoint.old keeps the previous checkpoint for a moment where the file
+// system cannot exchange two folders atomically).
+bool is_training_folder(const fs::path& dir) {
+  for (const char* sub : {"checkpoint", "checkpoint.old", "best"})
+    if (fs::is_regular_file(dir / sub / "trainer.json")) return true;
+  return false;
+}
+
+// A fresh run replaces DIR/checkpoint, DIR/best and the CSV logs: into a folder of another
+// training that is what the docs promise, into any other non-empty folder it would delete the
+// user's files, so it is refused before anything is written unless --force says so. --resume
+// into a folder without a checkpoint starts over, so it is checked the same way.
+void check_out_folder(const TrainArguments& a) {
+  const fs::path out(a.out);
+  std::error_code ec;
+  const auto status = fs::status(out, ec);
+  if (!fs::exists(status)) return;
+  if (!fs::is_directory(status))
+    throw std::invalid_argument(
+        fmt::format("--out {}: exists and is not a folder; a folder is expected", a.out));
+  if (a.force || fs::is_empty(out) || is_training_folder(out)) return;
+  throw std::invalid_argument(fmt::format(
+      "--out {}: the folder is not empty and holds no training (no checkpoint/trainer.json or "
+      "best/trainer.json); training would replace its checkpoint/, best/ and CSV files: choose a "
+      "new or empty folder, or pass --force to train into it anyway",
+      a.out));
 }
 
 // The agent fields the command line sets with options of its own: --set may not say otherwise,
@@ -67,6 +98,7 @@ void check_overrides_agree(const TrainArguments& a, const AgentConfig& before,
 }
 
 void run_train(const TrainArguments& a) {
+  check_out_folder(a);
   if (a.environment != "ssmc" && !a.scenario.empty())
     throw std::invalid_argument(
         fmt::format("--scenario {} with --env {}: only the ssmc environment reads a scenario",
@@ -79,8 +111,10 @@ void run_train(const TrainArguments& a) {
   apply_environment_defaults(config, a.environment);
   // Read once: the agent's defaults and the environment come from the same scenario.
   std::optional<Scenario> scenario;
+  std::string scenario_hash_trained_on;
   if (a.environment == "ssmc") {
     scenario = load_scenario_or_default(a.scenario);
+    scenario_hash_trained_on = scenario_hash(*scenario);
     apply_scenario_defaults(config, *scenario);
   }
   const AgentConfig before_overrides = config;
@@ -109,12 +143,15 @@ void run_train(const TrainArguments& a) {
   options.out_dir = a.out;
   options.resume = a.resume;
   options.progress = !a.no_progress;
-  options.scenario_path = a.scenario;
+  // Absolute, so that `ssmc evaluate --checkpoint` from any folder reads the same file; its hash
+  // lets evaluate refuse a file that changed since.
+  if (!a.scenario.empty()) options.scenario_path = fs::canonical(a.scenario).string();
   if (a.weight_conditioned) options.eval_weights = tau_sweep();
   options.run_info = {{"config", config_to_json(config)},
                       {"observation_size", env->observation_size()},
                       {"action_size", env->action_size()},
                       {"reward_size", env->reward_size()}};
+  if (scenario_hash_trained_on.size()) options.run_info["scenario_hash"] = scenario_hash_trained_on;
   const TrainingResult r = train(*agent, *env, options);
   std::cout << fmt::format(
       "{} {} steps, {} episodes{}; checkpoint {}/checkpoint, evaluations {}/evaluations.csv\n",
@@ -147,8 +184,14 @@ Loaded load_trained(const fs::path& checkpoint) {
   Loaded l;
   l.state = read_trainer_json(checkpoint / "trainer.json");
   l.config = config_from_json(l.state.at("config"));
-  l.env = make_training_environment(l.state.at("env").get<std::string>(),
-                                    l.state.value("scenario", std::string()), l.config);
+  const std::string env = l.state.at("env").get<std::string>();
+  if (env == "ssmc") {
+    Scenario scenario = load_scenario_or_default(l.state.value("scenario", std::string()));
+    experiments::check_trained_scenario(l.state, scenario, checkpoint);
+    l.env = make_ssmc_training_environment(std::move(scenario), l.config);
+  } else {
+    l.env = make_training_environment(env, l.state.value("scenario", std::string()), l.config);
+  }
   l.agent =
       make_agent(l.config, l.env->observation_size(), l.env->action_size(), l.env->reward_size());
   l.agent->load(checkpoint);
@@ -227,6 +270,9 @@ void add_drl_commands(CLI::App& app) {
                         "section: --set td3.policy_delay=3; every key, default and range: ssmc "
                         "options drl");
   train_cmd->add_flag("--no-progress", args->no_progress, "no progress bar");
+  train_cmd->add_flag("--force", args->force,
+                      "train into a non-empty folder that holds no training (its checkpoint/, "
+                      "best/ and CSV logs are replaced)");
   train_cmd->callback([args] { run_train(*args); });
 
   // Other areas may add their own `bench` subcommands: share the parent.

@@ -279,6 +279,36 @@ if "$ssmc" train --help > /dev/null 2>&1; then
   expect_error "train --out ''" "--out: '' is empty; a path is expected" -- "$ssmc" train --algo sac --steps 10 --out ''
   expect_error "train --env pendulum --scenario" "--scenario /nonexistent.toml with --env pendulum: only the ssmc environment reads a scenario" -- "$ssmc" train --algo sac --env pendulum --scenario /nonexistent.toml --steps 10 --out "$work/x"
   check "refused train options: nothing written" test ! -e "$work/x"
+  # A non-empty folder no training made keeps every file, byte for byte.
+  mkdir -p "$work/mine/best" "$work/mine/checkpoint"
+  echo "my notes" > "$work/mine/best/notes.txt"; echo "mine" > "$work/mine/checkpoint/data.bin"
+  echo "a,b" > "$work/mine/training.csv"; echo "c,d" > "$work/mine/validation.csv"
+  before=$(tree_state "$work/mine")
+  expect_error "train into a folder of other files" "--out $work/mine: the folder is not empty and holds no training" -- "$ssmc" train --algo sac --steps 120 --seed 3 --out "$work/mine" --no-progress
+  expect_error "train --resume into a folder of other files" "holds no training" -- "$ssmc" train --algo sac --steps 120 --seed 3 --out "$work/mine" --resume --no-progress
+  check "refused train: the folder is byte-identical" test "$before" = "$(tree_state "$work/mine")"
+  "$ssmc" train --algo sac --steps 40 --seed 3 --validation-episodes 0 --set warmup_steps=20 \
+    --out "$work/mine" --force --no-progress > /dev/null 2>&1
+  check "train --force into a folder of other files" test -s "$work/mine/checkpoint/trainer.json"
+  # A relative --scenario is stored absolute: evaluate from another folder reads the same file,
+  # and a file changed since (another scenario hash) is refused.
+  mkdir -p "$work/A" "$work/B"
+  printf '[time]\nslot_count = 30\n' > "$work/A/s.toml"
+  printf '[time]\nslot_count = 20\n' > "$work/B/s.toml"
+  (cd "$work/A" && "$ssmc" train --algo sac --scenario s.toml --steps 40 --seed 3 --checkpoint-every 100 \
+    --validation-episodes 0 --set warmup_steps=20 --out "$work/A/agent" --no-progress > /dev/null 2>&1)
+  check "train with a relative --scenario exit 0" test -s "$work/A/agent/checkpoint/trainer.json"
+  check "trainer.json records the scenario's absolute path" grep -q "\"scenario\": \"$(realpath "$work/A/s.toml")\"" "$work/A/agent/checkpoint/trainer.json"
+  (cd "$work/B" && "$ssmc" evaluate --checkpoint "$work/A/agent/checkpoint" --episodes 1 --out "$work/B/eval" > /dev/null 2>&1)
+  check "evaluate from another folder exit 0" test -s "$work/B/eval/front.csv"
+  hash_a=$("$ssmc" scenario check "$work/A/s.toml" | sed -n 's/.*hash \([0-9a-f]*\),.*/\1/p')
+  check "evaluate from another folder plays the trained scenario" grep -q "$hash_a" "$work/B/eval/front.csv"
+  printf '[time]\nslot_count = 25\n' > "$work/A/s.toml"
+  expect_error "evaluate refuses a changed scenario" "has scenario hash .*, but the agent was trained on scenario hash $hash_a" -- "$ssmc" evaluate --checkpoint "$work/A/agent/checkpoint" --episodes 1 --out "$work/B/eval2"
+  # A fresh run into a folder of an earlier training replaces it, as documented.
+  "$ssmc" train --algo sac --steps 120 --seed 3 --checkpoint-every 100 --validation-episodes 0 \
+    --set warmup_steps=40 --out "$work/ssmc-train" --no-progress > /dev/null 2>&1
+  check "train again into a training folder exit 0" test $? -eq 0
 fi
 
 echo "cli: $pass passed, $failures failed"

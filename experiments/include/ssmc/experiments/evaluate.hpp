@@ -10,7 +10,10 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "ssmc/pareto/front.hpp"
+#include "ssmc/scenario.hpp"
 
 namespace ssmc::experiments {
 
@@ -32,5 +35,11 @@ struct Evaluated {
 // Throws std::invalid_argument for a missing source, zero episodes, an unknown policy or a folder
 // that is not a checkpoint, naming the value and the rule.
 Evaluated evaluate_method(const EvaluateRequest& request);
+
+// Throws std::invalid_argument naming both hashes when `scenario`, read from the file a
+// checkpoint's trainer.json (`state`) names, is not the scenario the agent was trained on (its
+// recorded scenario_hash; checkpoints written before it was recorded are not checked).
+void check_trained_scenario(const nlohmann::json& state, const Scenario& scenario,
+                            const std::string& checkpoint);
 
 }  // namespace ssmc::experiments
