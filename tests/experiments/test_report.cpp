@@ -65,3 +65,21 @@ TEST_CASE("a report holds the tables and every front, curve and trajectory", "[r
   CHECK(std::filesystem::exists(dir / "out" / "rep" / "hypervolume" / "table.md"));
   CHECK(std::filesystem::exists(dir / "out" / "rep" / "summary.csv"));
 }
+
+TEST_CASE("a report refuses an experiment whose folder would be --out or above it", "[report]") {
+  TempDir dir("report_hostile");
+  const Study study = parse_study(small_study("rep", 1, false), "rep.toml", StudyVariant::full);
+  SweepOptions options;
+  options.jobs = 1;
+  run_sweep(study, dir / "r.db", options);
+  // The name a study may no longer have (study.cpp), as a store written by hand could hold it,
+  // or as --experiment names it: refused before any file is written.
+  for (const std::string name : {"..", ".", ""}) {
+    INFO(name);
+    ReportOptions report_options;
+    report_options.experiments = {"rep", name};
+    CHECK_THROWS_WITH(write_report(dir / "r.db", dir / "out" / "report", report_options),
+                      Catch::Contains("not a plain folder name"));
+    CHECK_FALSE(std::filesystem::exists(dir / "out"));
+  }
+}
