@@ -117,6 +117,12 @@ void run_train(const TrainArguments& a) {
     scenario_hash_trained_on = scenario_hash(*scenario);
     apply_scenario_defaults(config, *scenario);
   }
+  // A run resumed on another scenario (a relative --scenario from another folder, or an edited
+  // file) would go on training on it silently: the checkpoint records the hash it started on.
+  if (const fs::path state = fs::path(a.out) / "checkpoint" / "trainer.json";
+      a.resume && scenario && fs::is_regular_file(state))
+    experiments::check_trained_scenario(read_trainer_json(state), *scenario,
+                                        "--resume: " + state.parent_path().string(), a.scenario);
   const AgentConfig before_overrides = config;
   for (const auto& o : a.overrides) apply_override(config, o);
   check_overrides_agree(a, before_overrides, config);
@@ -186,8 +192,10 @@ Loaded load_trained(const fs::path& checkpoint) {
   l.config = config_from_json(l.state.at("config"));
   const std::string env = l.state.at("env").get<std::string>();
   if (env == "ssmc") {
-    Scenario scenario = load_scenario_or_default(l.state.value("scenario", std::string()));
-    experiments::check_trained_scenario(l.state, scenario, checkpoint);
+    const std::string file = l.state.value("scenario", std::string());
+    Scenario scenario = load_scenario_or_default(file);
+    experiments::check_trained_scenario(l.state, scenario, "--checkpoint " + checkpoint.string(),
+                                        file);
     l.env = make_ssmc_training_environment(std::move(scenario), l.config);
   } else {
     l.env = make_training_environment(env, l.state.value("scenario", std::string()), l.config);

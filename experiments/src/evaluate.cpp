@@ -84,18 +84,17 @@ Evaluated evaluate_check_environment(const fs::path& folder, const nlohmann::jso
 }  // namespace
 
 void check_trained_scenario(const nlohmann::json& state, const Scenario& scenario,
-                            const std::string& checkpoint) {
+                            const std::string& where, const std::string& file) {
   if (!state.is_object() || !state.contains("scenario_hash") ||
       !state.at("scenario_hash").is_string())
     return;
   const std::string trained = state.at("scenario_hash").get<std::string>();
   const std::string now = scenario_hash(scenario);
   if (trained == now) return;
-  const std::string file = state.value("scenario", std::string());
   throw std::invalid_argument(fmt::format(
-      "--checkpoint {}: {} has scenario hash {}, but the agent was trained on scenario hash {}: "
-      "restore the scenario file it was trained on",
-      checkpoint, file.empty() ? std::string("the default scenario") : "scenario " + file, now,
+      "{}: {} has scenario hash {}, but the agent was trained on scenario hash {}: restore the "
+      "scenario file it was trained on",
+      where, file.empty() ? std::string("the default scenario") : "scenario " + file, now,
       trained));
 }
 
@@ -126,8 +125,9 @@ Evaluated evaluate_method(const EvaluateRequest& request) {
     return evaluate_check_environment(folder, state, request.episodes);
 #endif
   }
-  Scenario scenario = load_scenario_or_default(state.value("scenario", std::string()));
-  check_trained_scenario(state, scenario, request.checkpoint);
+  const std::string file = state.value("scenario", std::string());
+  Scenario scenario = load_scenario_or_default(file);
+  check_trained_scenario(state, scenario, "--checkpoint " + request.checkpoint, file);
   const Cell cell =
       make_cell("evaluate", std::move(scenario), "drl", algorithm,
                 {{"checkpoint", folder.string()}, {"evaluation_seeds", request.episodes}},

@@ -305,6 +305,11 @@ if "$ssmc" train --help > /dev/null 2>&1; then
   check "evaluate from another folder plays the trained scenario" grep -q "$hash_a" "$work/B/eval/front.csv"
   printf '[time]\nslot_count = 25\n' > "$work/A/s.toml"
   expect_error "evaluate refuses a changed scenario" "has scenario hash .*, but the agent was trained on scenario hash $hash_a" -- "$ssmc" evaluate --checkpoint "$work/A/agent/checkpoint" --episodes 1 --out "$work/B/eval2"
+  # --resume on another scenario (here a relative --scenario from another folder) is refused too.
+  before=$(tree_state "$work/A/agent")
+  expect_error "train --resume refuses another scenario" "--resume: $work/A/agent/checkpoint: scenario s.toml has scenario hash .*, but the agent was trained on scenario hash $hash_a" -- \
+    sh -c "cd '$work/B' && '$ssmc' train --algo sac --scenario s.toml --steps 80 --seed 3 --checkpoint-every 100 --validation-episodes 0 --set warmup_steps=20 --out '$work/A/agent' --resume --no-progress"
+  check "refused resume: the training folder is byte-identical" test "$before" = "$(tree_state "$work/A/agent")"
   # A fresh run into a folder of an earlier training replaces it, as documented.
   "$ssmc" train --algo sac --steps 120 --seed 3 --checkpoint-every 100 --validation-episodes 0 \
     --set warmup_steps=40 --out "$work/ssmc-train" --no-progress > /dev/null 2>&1

@@ -36,10 +36,11 @@ struct Evaluated {
 // that is not a checkpoint, naming the value and the rule.
 Evaluated evaluate_method(const EvaluateRequest& request);
 
-// Throws std::invalid_argument naming both hashes when `scenario`, read from the file a
-// checkpoint's trainer.json (`state`) names, is not the scenario the agent was trained on (its
-// recorded scenario_hash; checkpoints written before it was recorded are not checked).
+// Throws std::invalid_argument, starting with `where` and naming both hashes, when `scenario`
+// (read from `file`, empty: the default scenario) is not the scenario the agent of a checkpoint's
+// trainer.json (`state`) was trained on: its recorded scenario_hash. Checkpoints written before
+// it was recorded are not checked.
 void check_trained_scenario(const nlohmann::json& state, const Scenario& scenario,
-                            const std::string& checkpoint);
+                            const std::string& where, const std::string& file);
 
 }  // namespace ssmc::experiments
