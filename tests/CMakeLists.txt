@@ -64,6 +64,9 @@ endforeach()
 if(TARGET ssmc)
   add_test(NAME cli.ssmc_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:ssmc>)
   set_tests_properties(cli.ssmc_end_to_end PROPERTIES LABELS "cli" COST 500)
+  add_test(NAME cli.input_checks
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/input_checks_test.sh $<TARGET_FILE:ssmc>)
+  set_tests_properties(cli.input_checks PROPERTIES LABELS "cli")
 endif()
 if(TARGET ssmc AND TARGET ssmc-drl)
   add_test(NAME cli.two_programs

@@ -1,12 +1,13 @@
 #include "ssmc/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -53,12 +54,54 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   }
 }
 
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument("cannot open file '" + path.string() + "'");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return std::move(buffer).str();
+std::string read_file(const std::filesystem::path& path, std::size_t max_bytes) {
+  const std::string name = "'" + path.string() + "'";
+  // O_NONBLOCK: opening a pipe would otherwise wait for a writer; it is refused below, and reads of
+  // a regular file ignore the flag.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) {
+    const std::string reason = std::strerror(errno);
+    throw FileReadError("cannot open file " + name + ": " + reason, reason, false);
+  }
+  // Closed on every way out, so a refusal leaks no descriptor.
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  auto refuse = [&](const std::string& why) {
+    throw FileReadError("cannot read file " + name + ": " + why, why, true);
+  };
+  struct stat info {};
+  if (::fstat(fd, &info) != 0) refuse(std::strerror(errno));
+  // A directory opens and reads as nothing, and a device or pipe may never end (/dev/zero): both
+  // would pass for an empty or an endless file, so only a regular file is read.
+  if (S_ISDIR(info.st_mode)) refuse("it is a directory, not a file");
+  if (!S_ISREG(info.st_mode)) refuse("it is not a regular file");
+  const std::string limit =
+      "it is larger than the limit of " + std::to_string(max_bytes) + " bytes";
+  if (static_cast<std::uintmax_t>(info.st_size) > max_bytes) refuse(limit);
+  // The size read is capped, not trusted: /proc files say 0 and a file may grow while read. One
+  // byte past the limit tells that it is passed.
+  const std::size_t cap = max_bytes == SIZE_MAX ? SIZE_MAX : max_bytes + 1;
+  std::string content(std::min<std::uintmax_t>(static_cast<std::uintmax_t>(info.st_size) + 1, cap),
+                      '\0');
+  std::size_t used = 0;
+  while (true) {
+    if (used == content.size()) {
+      if (used >= cap) break;
+      content.resize(std::min(cap, std::max<std::size_t>(2 * used, 4096)));
+    }
+    const ssize_t n = ::read(fd, content.data() + used, content.size() - used);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      refuse(std::strerror(errno));
+    }
+    if (n == 0) break;
+    used += static_cast<std::size_t>(n);
+  }
+  if (used > max_bytes) refuse(limit);
+  content.resize(used);
+  return content;
 }
 
 }  // namespace ssmc

@@ -11,10 +11,10 @@
 #include <toml++/toml.h>
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <sstream>
 
+#include "ssmc/atomic_file.hpp"
 #include "ssmc/detail/toml_fields.hpp"
 #include "ssmc/orbit.hpp"
 #include "ssmc/toml_limits.hpp"
@@ -344,11 +344,14 @@ Scenario parse_scenario(const std::string& toml_text, const std::string& source_
 }
 
 Scenario load_scenario(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(fmt::format("{}: cannot open the scenario file", path.string()));
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse_scenario(buffer.str(), path.string());
+  std::string text;
+  try {
+    text = read_file(path, scenario_file_max_bytes);
+  } catch (const FileReadError& e) {
+    throw ScenarioError(fmt::format("{}: cannot {} the scenario file: {}", path.string(),
+                                    e.opened() ? "read" : "open", e.reason()));
+  }
+  return parse_scenario(text, path.string());
 }
 
 Scenario load_scenario_or_default(const std::filesystem::path& path) {

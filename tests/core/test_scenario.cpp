@@ -2,7 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <unistd.h>
+
+#include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "ssmc/orbit.hpp"
@@ -139,6 +144,42 @@ TEST_CASE("bad scenarios are refused with the key, the value and the rule", "[sc
 TEST_CASE("a missing scenario file is one clear error", "[scenario]") {
   CHECK_THROWS_WITH(ssmc::load_scenario("/nonexistent/scn.toml"),
                     Catch::Contains("/nonexistent/scn.toml") && Catch::Contains("cannot open"));
+}
+
+// A path that is not a readable regular file was read as an empty text, so the defaults: a
+// directory, /proc/self/mem (opens, then fails to read), /dev/zero (read for 1 GiB first).
+TEST_CASE("a scenario path that is no readable file is refused, naming it and why", "[scenario]") {
+  using Catch::Contains;
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("ssmc-scenario-reader-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  CHECK_THROWS_WITH(ssmc::load_scenario(dir), Contains(dir.string()) &&
+                                                  Contains("cannot read the scenario file") &&
+                                                  Contains("is a directory"));
+  CHECK_THROWS_WITH(ssmc::load_scenario("."), Contains("is a directory"));
+  CHECK_THROWS_WITH(ssmc::load_scenario("/proc/self/mem"),
+                    Contains("/proc/self/mem: cannot read the scenario file"));
+  const auto start = std::chrono::steady_clock::now();
+  CHECK_THROWS_WITH(
+      ssmc::load_scenario("/dev/zero"),
+      Contains("/dev/zero: cannot read the scenario file") && Contains("not a regular file"));
+  CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(1));
+  // A regular file one byte over the limit, and one at it (a TOML comment) that reads.
+  const auto big = dir / "big.toml";
+  {
+    std::ofstream out(big, std::ios::binary);
+    out << std::string(ssmc::scenario_file_max_bytes, '#');
+  }
+  CHECK(ssmc::scenario_hash(ssmc::load_scenario(big)) ==
+        ssmc::scenario_hash(ssmc::default_scenario()));
+  {
+    std::ofstream out(big, std::ios::binary | std::ios::app);
+    out << '#';
+  }
+  CHECK_THROWS_WITH(ssmc::load_scenario(big),
+                    Contains("cannot read the scenario file") &&
+                        Contains("larger than the limit of 4194304 bytes"));
+  std::filesystem::remove_all(dir);
 }
 
 // Numbers as TOML writes them: every value must fit the field's type, exactly, and be finite; the

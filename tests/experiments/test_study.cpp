@@ -159,6 +159,16 @@ TEST_CASE("study errors name the file, the key and the rule", "[study]") {
                     Catch::Contains("--variant: 'papers' is not a study variant"));
 }
 
+// scenario_file = "." was read as an empty file, so the study ran the default scenario.
+TEST_CASE("a study whose scenario_file is a directory is refused", "[study]") {
+  const std::string text =
+      "name = \"tiny\"\nscenario_file = \".\"\nseeds = [1]\n"
+      "[[solver]]\nkind = \"policy\"\nname = \"hover\"\n";
+  CHECK_THROWS_WITH(
+      parse_study(text, "tiny.toml", StudyVariant::full, std::filesystem::temp_directory_path()),
+      Catch::Contains("cannot read the scenario file: it is a directory"));
+}
+
 TEST_CASE("the paper variant applies its own seeds and budget and has its own experiment key",
           "[study]") {
   const std::string text = R"(name = "two"

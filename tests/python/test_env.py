@@ -219,6 +219,28 @@ class Errors(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "expected None, an ssmc.Scenario, a path or a TOML"):
             ssmc.Env(42)
 
+    def test_scenario_path_that_is_no_readable_file(self):
+        # A directory was read as an empty text (the default scenario's hash) and /dev/zero for
+        # 1 GiB; each is refused as the command line refuses it, naming the path and why.
+        folder = work_dir("scenario-reader")
+        for path, why in [(".", "is a directory"), (str(folder), "is a directory"),
+                          ("/dev/zero", "not a regular file"),
+                          ("/proc/self/mem", "cannot read the scenario file")]:
+            with self.subTest(path=path):
+                with self.assertRaisesRegex(ssmc.ScenarioError, why) as caught:
+                    ssmc.Scenario(path)
+                self.assertIn(path + ": cannot read the scenario file", str(caught.exception))
+                done = subprocess.run([PROGRAM, "scenario", "check", path], capture_output=True,
+                                      text=True)
+                self.assertEqual(done.returncode, 2)
+                if why == "is a directory":  # the command line's own check of FILE says it first
+                    self.assertIn("is a directory", done.stderr)
+                else:
+                    self.assertEqual(done.stderr.strip().removeprefix("ssmc: error: "),
+                                     str(caught.exception))
+        with self.assertRaisesRegex(ssmc.ScenarioError, "is a directory"):
+            ssmc.Scenario(folder)  # a path object too
+
     def test_scenario_round_trip(self):
         scenario = ssmc.Scenario()
         again = ssmc.Scenario(scenario.to_toml())

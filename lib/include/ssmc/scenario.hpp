@@ -3,6 +3,7 @@
 // source. File format: TOML (docs/scenario.md). Units are SI unless the key names them (dBm, dBi,
 // dB, deg). Counts of satellites, UAVs, legitimate vessels (Alice) and eavesdroppers (Eve) are the
 // lengths of the [[satellite]], [[uav]], [[alice]] and [[eve]] arrays (default one each).
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json_fwd.hpp>
@@ -200,8 +201,13 @@ Scenario default_scenario();  // Table II + docs/model.md, Alice at (20, 60), Ev
 // including a satellite that is never above the minimum elevation from the service area.
 void validate(const Scenario& scenario);
 
+// The largest scenario file read, 4 MiB: the commented defaults take 12 KiB, and a bound keeps a
+// wrong path (a log, an image, /dev/zero) from being read whole before it is refused.
+inline constexpr std::size_t scenario_file_max_bytes = std::size_t{4} << 20;
+
 // Reading refuses unknown keys, wrong types and out-of-range values (ScenarioError, with the file
-// name and line). Missing keys keep their defaults.
+// name and line), and a path that is not a readable regular file of at most
+// scenario_file_max_bytes (a directory, a device, a read error). Missing keys keep their defaults.
 Scenario load_scenario(const std::filesystem::path& path);
 // The `--scenario` of the command-line tools: the default scenario for an empty path, else the
 // file.

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Input the readers cannot mean, refused with one line naming the field, the value and the rule,
+# and exit code 2 (docs/reliability.md, "What the readers refuse").
+set -u
+ssmc="$1"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+pass=0
+check() {  # check NAME CONDITION...
+  local name="$1"; shift
+  if "$@"; then pass=$((pass + 1)); else echo "FAILED: $name"; failures=$((failures + 1)); fi
+}
+expect_error() {  # expect_error NAME PATTERN -- COMMAND...
+  local name="$1" pattern="$2"; shift 3
+  local out rc
+  out=$(timeout 20 "$@" 2>&1 >/dev/null); rc=$?
+  if [ "$rc" -ne 2 ]; then echo "FAILED: $name: exit code $rc, expected 2 ($out)"; failures=$((failures + 1)); return; fi
+  if [ "$(printf '%s\n' "$out" | wc -l)" -ne 1 ]; then echo "FAILED: $name: more than one line: $out"; failures=$((failures + 1)); return; fi
+  if ! printf '%s' "$out" | grep -q -- "$pattern"; then echo "FAILED: $name: '$out' lacks '$pattern'"; failures=$((failures + 1)); return; fi
+  pass=$((pass + 1))
+}
+
+# A path that is no readable regular file was read as an empty scenario (the defaults: "ok"), and
+# /dev/zero for 1 GiB before it was refused.
+expect_error "scenario check of a directory" "$work.* is a directory" -- "$ssmc" scenario check "$work"
+expect_error "scenario check of /proc/self/mem" "/proc/self/mem: cannot read the scenario file" -- "$ssmc" scenario check /proc/self/mem
+start=$(date +%s)
+expect_error "scenario check of /dev/zero" "/dev/zero: cannot read the scenario file: it is not a regular file" -- "$ssmc" scenario check /dev/zero
+check "/dev/zero is refused at once" test $(( $(date +%s) - start )) -le 2
+mkfifo "$work/pipe.toml"
+expect_error "scenario check of a pipe" "pipe.toml: cannot read the scenario file: it is not a regular file" -- "$ssmc" scenario check "$work/pipe.toml"
+head -c 4194305 /dev/zero | tr '\0' '#' > "$work/big.toml"
+expect_error "scenario file over 4 MiB" "big.toml: cannot read the scenario file: it is larger than the limit of 4194304 bytes" -- "$ssmc" scenario check "$work/big.toml"
+expect_error "simulate --scenario of a directory" "is a directory" -- "$ssmc" simulate --scenario "$work" --out "$work/sim"
+check "simulate of a directory: nothing written" test ! -e "$work/sim"
+printf 'name = "dot"\nscenario_file = "."\nseeds = [1]\n[[solver]]\nkind = "policy"\nname = "hover"\n' > "$work/dot.toml"
+expect_error "study scenario_file of a directory" "/\.: cannot read the scenario file: it is a directory" -- "$ssmc" sweep "$work/dot.toml" --db "$work/dot.db"
+check "study scenario_file of a directory: no database made" test ! -e "$work/dot.db"
+
+echo "$pass checks passed, $failures failed"
+[ "$failures" -eq 0 ]
