@@ -51,11 +51,27 @@ void collect_axes(const toml::table& table, const std::string& prefix, const std
     const auto* array = node.as_array();
     if (!array || array->empty())
       fail(source, where + "." + key, "a grid axis must be a non-empty array of values");
+    // Two equal axes or values would make two cells of the same key; they are named here, where
+    // the study is read, rather than found as a collision of hashes when the cells are made.
+    if (std::any_of(axes.begin(), axes.end(), [&](const auto& a) { return a.key == key; }))
+      fail(source, where + "." + key,
+           "the axis is given twice (a dotted and a quoted key are the same axis); give it once");
     GridAxis axis{key, {}};
+    std::set<std::string> shown;
     for (auto&& element : *array) {
       if (element.is_array() || element.is_table())
         fail(source, where + "." + key, "grid values must be numbers, booleans or strings");
-      axis.values.push_back(to_json(element));
+      nlohmann::json value = to_json(element);
+      // As a solver variant's label shows it: 1 and "1" label the same cell.
+      const std::string text = value.is_string() ? value.get<std::string>()
+                               : value.is_number_float() && !std::isfinite(value.get<double>())
+                                   ? fmt::format("{}", value.get<double>())
+                                   : value.dump();
+      if (!shown.insert(text).second)
+        fail(source, where + "." + key,
+             fmt::format("{} is given twice; the values of a grid axis must be distinct",
+                         value.is_string() ? value.dump() : text));
+      axis.values.push_back(std::move(value));
     }
     axes.push_back(std::move(axis));
   }

@@ -38,5 +38,15 @@ printf 'name = "dot"\nscenario_file = "."\nseeds = [1]\n[[solver]]\nkind = "poli
 expect_error "study scenario_file of a directory" "/\.: cannot read the scenario file: it is a directory" -- "$ssmc" sweep "$work/dot.toml" --db "$work/dot.db"
 check "study scenario_file of a directory: no database made" test ! -e "$work/dot.db"
 
+# Two equal cells were an internal error, exit 1, naming a hash ("two cells of tiny share the key
+# 9b95..."); the axis and the value are named instead, before any database is made.
+printf 'name = "tiny"\nseeds = [1]\n[grid]\n"time.slot_count" = [3, 3]\n[[solver]]\nkind = "policy"\nname = "hover"\n' > "$work/tiny.toml"
+expect_error "a grid value given twice" "tiny.toml: grid.time.slot_count: 3 is given twice; the values of a grid axis must be distinct" -- "$ssmc" sweep "$work/tiny.toml" --db "$work/tiny.db"
+check "a grid value given twice: no database made" test ! -e "$work/tiny.db"
+printf 'name = "tiny"\nseeds = [1]\n[grid]\ntime.slot_count = [3, 4]\n"time.slot_count" = [5]\n[[solver]]\nkind = "policy"\nname = "hover"\n' > "$work/axis.toml"
+expect_error "a grid axis given twice" "grid.time.slot_count: the axis is given twice" -- "$ssmc" sweep "$work/axis.toml" --db "$work/axis.db"
+printf 'name = "tiny"\nseeds = [1]\n[[solver]]\nkind = "policy"\nname = "greedy"\n[solver.grid]\nviolation_probability = [0.1, 0.1]\n' > "$work/solver.toml"
+expect_error "a solver grid value given twice" "solver\[0\].grid.violation_probability: 0.1 is given twice" -- "$ssmc" sweep "$work/solver.toml" --db "$work/solver.db"
+
 echo "$pass checks passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -159,6 +159,54 @@ TEST_CASE("study errors name the file, the key and the rule", "[study]") {
                     Catch::Contains("--variant: 'papers' is not a study variant"));
 }
 
+// Equal axes or values made two cells of one key, reported as an internal error (exit 1) with the
+// hash ("two cells of tiny share the key 9b95..."); the study is refused where it is read, naming
+// the axis and the value.
+TEST_CASE("a grid that would make two equal cells is refused naming the axis and value",
+          "[study]") {
+  auto error_of = [](const std::string& text, StudyVariant variant = StudyVariant::full) {
+    try {
+      expand_cells(parse_study(text, "tiny.toml", variant));
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    } catch (const std::logic_error& e) {
+      return std::string("logic_error: ") + e.what();  // not an input error: exit 1
+    }
+    return std::string("no error");
+  };
+  const std::string head = "name = \"tiny\"\nseeds = [1]\n";
+  const std::string hover = "[[solver]]\nkind = \"policy\"\nname = \"hover\"\n";
+  const std::string greedy = "[[solver]]\nkind = \"policy\"\nname = \"greedy\"\n";
+  CHECK(error_of(head + hover + "[grid]\ntime.slot_count = [3, 3]\n") ==
+        "tiny.toml: grid.time.slot_count: 3 is given twice; the values of a grid axis must be "
+        "distinct");
+  CHECK(error_of(head + hover + "[grid]\nname = [\"a\", \"b\", \"a\"]\n") ==
+        "tiny.toml: grid.name: \"a\" is given twice; the values of a grid axis must be distinct");
+  CHECK_THAT(
+      error_of(head + hover + "[grid]\ntime.slot_count = [3, 4]\n\"time.slot_count\" = [5]\n"),
+      Catch::StartsWith("tiny.toml: grid.time.slot_count: the axis is given twice"));
+  CHECK_THAT(error_of(head + greedy + "[solver.grid]\nviolation_probability = [0.1, 0.1]\n"),
+             Catch::StartsWith("tiny.toml: solver[0].grid.violation_probability: 0.1 is given "
+                               "twice"));
+  // 1 and "1" both label the variant greedy[x=1].
+  CHECK_THAT(error_of(head + greedy + "[solver.grid]\nviolation_probability = [1, \"1\"]\n"),
+             Catch::Contains("violation_probability: \"1\" is given twice"));
+  CHECK_THAT(error_of(head + hover +
+                          "[grid]\ntime.slot_count = [3]\n[quick]\n[quick.grid]\n"
+                          "time.slot_count = [4, 4]\n",
+                      StudyVariant::quick),
+             Catch::StartsWith("tiny.toml: quick.grid.time.slot_count: 4 is given twice"));
+  // A mistake in a variant not run is still reported.
+  CHECK_THAT(error_of(head + hover + "[paper]\n[paper.grid]\ntime.slot_count = [4, 4]\n"),
+             Catch::Contains("paper.grid.time.slot_count: 4 is given twice"));
+  CHECK_THAT(error_of(head + hover + "[grid]\nradio.noise_dbm = [nan, nan]\n"),
+             Catch::Contains("grid.radio.noise_dbm: nan is given twice"));
+  // Distinct values still expand as before.
+  CHECK(expand_cells(parse_study(head + hover + "[grid]\ntime.slot_count = [3, 4]\n", "t",
+                                 StudyVariant::full))
+            .size() == 2);
+}
+
 // scenario_file = "." was read as an empty file, so the study ran the default scenario.
 TEST_CASE("a study whose scenario_file is a directory is refused", "[study]") {
   const std::string text =
