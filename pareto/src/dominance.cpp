@@ -108,6 +108,7 @@ std::vector<std::size_t> non_dominated_indices_2d(const PointSet& points) {
     throw std::invalid_argument("non_dominated_indices_2d: dimension is " +
                                 std::to_string(points.dimension()) + ", not 2");
   }
+  check_finite(points, "non_dominated_indices_2d");
   const std::size_t n = points.size();
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t{0});
@@ -140,6 +141,7 @@ std::vector<std::size_t> non_dominated_indices_2d(const PointSet& points) {
 }
 
 std::vector<std::size_t> non_dominated_indices(const PointSet& points) {
+  check_finite(points, "non_dominated_indices");
   if (points.empty()) return {};
   if (points.dimension() == 1) {
     const auto& v = points.values();
@@ -165,6 +167,7 @@ PointSet non_dominated(const PointSet& points) {
 }
 
 std::vector<std::vector<std::size_t>> non_dominated_sort(const PointSet& points) {
+  check_finite(points, "non_dominated_sort");
   std::vector<std::vector<std::size_t>> fronts;
   for (std::size_t i : lexicographic_order(points)) {
     const auto p = points[i];
@@ -196,6 +199,7 @@ std::vector<std::vector<std::size_t>> non_dominated_sort(const PointSet& points)
 }
 
 std::vector<double> crowding_distance(const PointSet& points) {
+  check_finite(points, "crowding_distance");
   const std::size_t n = points.size();
   std::vector<double> distance(n, 0.0);
   if (n == 0) return distance;

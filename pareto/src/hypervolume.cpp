@@ -237,6 +237,18 @@ void check_dimension(const PointSet& points, std::span<const double> reference,
   check_reference(points, reference);
 }
 
+// A volume above the largest double is inf, and a difference of two such is NaN; both would pass
+// for a number (the `pareto hv` of a finite but huge reference printed inf). Refused instead.
+double finite_volume(double volume, std::span<const double> reference) {
+  if (std::isfinite(volume)) return volume;
+  std::string shown;
+  for (double r : reference) shown += (shown.empty() ? "" : ", ") + detail::format_double(r);
+  throw std::invalid_argument(
+      "the hypervolume overflows a double (it is above " +
+      detail::format_double(std::numeric_limits<double>::max()) + "): the reference point (" +
+      shown + ") is too far from the points; take one nearer to them or normalise the objectives");
+}
+
 // The points strictly inside the reference box, packed; the others contribute nothing.
 std::vector<double> inside(const PointSet& points, std::span<const double> reference) {
   const std::size_t d = points.dimension();
@@ -315,6 +327,7 @@ void check_reference(const PointSet& points, std::span<const double> reference) 
                                 " coordinates; the points have " + std::to_string(d) +
                                 " objectives");
   }
+  check_finite(points, "hypervolume");
   for (std::size_t j = 0; j < d; ++j) {
     if (!std::isfinite(reference[j])) {
       throw std::invalid_argument("reference point coordinate " + std::to_string(j) + " is " +
@@ -339,13 +352,14 @@ void check_reference(const PointSet& points, std::span<const double> reference) 
 double hypervolume_2d(const PointSet& points, std::span<const double> reference) {
   check_dimension(points, reference, 2, "hypervolume_2d");
   std::vector<double> xy = inside(points, reference);
-  return detail::hv2d_kernel(xy, reference[0], reference[1]);
+  return finite_volume(detail::hv2d_kernel(xy, reference[0], reference[1]), reference);
 }
 
 double hypervolume_3d(const PointSet& points, std::span<const double> reference) {
   check_dimension(points, reference, 3, "hypervolume_3d");
   const std::vector<double> xyz = inside(points, reference);
-  return detail::hv3d_kernel(xyz.data(), xyz.size() / 3, reference.data());
+  return finite_volume(detail::hv3d_kernel(xyz.data(), xyz.size() / 3, reference.data()),
+                       reference);
 }
 
 double hypervolume_wfg(const PointSet& points, std::span<const double> reference) {
@@ -356,7 +370,8 @@ double hypervolume_wfg(const PointSet& points, std::span<const double> reference
   check_reference(points, reference);
   const std::size_t d = points.dimension();
   const std::vector<double> packed = inside(points, reference);
-  return detail::wfg_kernel(packed.data(), packed.size() / d, d, reference.data());
+  return finite_volume(detail::wfg_kernel(packed.data(), packed.size() / d, d, reference.data()),
+                       reference);
 }
 
 double hypervolume(const PointSet& points, std::span<const double> reference) {
@@ -366,7 +381,9 @@ double hypervolume(const PointSet& points, std::span<const double> reference) {
     case 1: {
       check_reference(points, reference);
       const auto& v = points.values();
-      return v.empty() ? 0.0 : reference[0] - *std::min_element(v.begin(), v.end());
+      return v.empty()
+                 ? 0.0
+                 : finite_volume(reference[0] - *std::min_element(v.begin(), v.end()), reference);
     }
     case 2:
       return hypervolume_2d(points, reference);
@@ -384,6 +401,16 @@ std::vector<double> exclusive_contributions(const PointSet& points,
   const std::size_t d = points.dimension();
   std::vector<double> contribution(n, 0.0);
   if (n == 0) return contribution;
+  // Each contribution is a part of the hypervolume, so none overflows where it does not; where the
+  // box from the points' minima to the reference overflows, the hypervolume tells (it throws if it
+  // overflows). Only then is it computed, so a finite box costs nothing more.
+  double box = 1.0;
+  for (std::size_t j = 0; j < d; ++j) {
+    double low = reference[j];
+    for (std::size_t i = 0; i < n; ++i) low = std::min(low, points[i][j]);
+    box *= reference[j] - low;
+  }
+  if (!std::isfinite(box)) hypervolume(points, reference);
   if (d == 1) {
     const auto& v = points.values();
     const double best = *std::min_element(v.begin(), v.end());

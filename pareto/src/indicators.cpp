@@ -24,6 +24,18 @@ void check_pair(const PointSet& a, const PointSet& b, const char* indicator) {
                                 std::to_string(a.dimension()) + " and " +
                                 std::to_string(b.dimension()) + " objectives");
   }
+  check_finite(a, std::string(indicator) + ": approximation");
+  check_finite(b, std::string(indicator) + ": reference");
+}
+
+// Finite points a long way apart (1e200 and -1e200) have a distance or a sum of squares above the
+// largest double: the indicator would read inf, or NaN in spacing's deviation. Refused instead.
+double finite_indicator(double value, const char* indicator) {
+  if (std::isfinite(value)) return value;
+  throw std::invalid_argument(std::string(indicator) +
+                              ": the result overflows a double (distances between the points "
+                              "are above " +
+                              "1.8e308 or their squares overflow); normalise the objectives");
 }
 
 // Both distances are the square root of a sum of squares. The searches minimise the sum and take
@@ -67,14 +79,9 @@ constexpr auto squared_plus_distance_bound = [](std::span<const double> lo, std:
 // (detail/point_tree.hpp) returns the same minima in O(log n) per point on fronts.
 constexpr std::size_t scan_pairs = 4096;
 
-bool all_finite(const PointSet& set) {
-  return std::all_of(set.values().begin(), set.values().end(),
-                     [](double v) { return std::isfinite(v); });
-}
-
-// A tree's boxes need ordered coordinates; NaN or infinite points keep the plain scan.
+// A tree's boxes need ordered coordinates: every indicator has refused non-finite points first.
 bool use_tree(const PointSet& from, const PointSet& to) {
-  return from.size() * to.size() > scan_pairs && all_finite(from) && all_finite(to);
+  return from.size() * to.size() > scan_pairs;
 }
 
 // mean over `from` of the distance to the nearest point of `to`: sqrt(squared(to point, from
@@ -105,19 +112,25 @@ double mean_nearest(const PointSet& from, const PointSet& to, Squared squared, B
 
 double generational_distance(const PointSet& approximation, const PointSet& reference) {
   check_pair(approximation, reference, "generational_distance");
-  return mean_nearest(approximation, reference, squared_euclidean, squared_euclidean_bound);
+  return finite_indicator(
+      mean_nearest(approximation, reference, squared_euclidean, squared_euclidean_bound),
+      "generational_distance");
 }
 
 double inverted_generational_distance(const PointSet& approximation, const PointSet& reference) {
   check_pair(approximation, reference, "inverted_generational_distance");
-  return mean_nearest(reference, approximation, squared_euclidean, squared_euclidean_bound);
+  return finite_indicator(
+      mean_nearest(reference, approximation, squared_euclidean, squared_euclidean_bound),
+      "inverted_generational_distance");
 }
 
 double inverted_generational_distance_plus(const PointSet& approximation,
                                            const PointSet& reference) {
   check_pair(approximation, reference, "inverted_generational_distance_plus");
   // d+(a, z): `to` supplies a, `from` supplies z.
-  return mean_nearest(reference, approximation, squared_plus_distance, squared_plus_distance_bound);
+  return finite_indicator(
+      mean_nearest(reference, approximation, squared_plus_distance, squared_plus_distance_bound),
+      "inverted_generational_distance_plus");
 }
 
 double additive_epsilon(const PointSet& approximation, const PointSet& reference) {
@@ -135,7 +148,7 @@ double additive_epsilon(const PointSet& approximation, const PointSet& reference
         best = std::min(best, shift(approximation[i], reference[r]));
       worst = std::max(worst, best);
     }
-    return worst;
+    return finite_indicator(worst, "additive_epsilon");
   }
   const detail::PointTree tree(approximation);
   for (std::size_t r = 0; r < reference.size(); ++r) {
@@ -146,7 +159,7 @@ double additive_epsilon(const PointSet& approximation, const PointSet& reference
                                      });
     worst = std::max(worst, best);
   }
-  return worst;
+  return finite_indicator(worst, "additive_epsilon");
 }
 
 double spacing(const PointSet& approximation) {
@@ -154,6 +167,7 @@ double spacing(const PointSet& approximation) {
   if (n < 2) {
     throw std::invalid_argument("spacing needs at least 2 points, got " + std::to_string(n));
   }
+  check_finite(approximation, "spacing");
   const std::size_t m = approximation.dimension();
   auto l1 = [m](std::span<const double> a, std::span<const double> b) {
     double sum = 0.0;
@@ -187,7 +201,7 @@ double spacing(const PointSet& approximation) {
   mean /= static_cast<double>(n);
   double sum = 0.0;
   for (double x : d) sum += (x - mean) * (x - mean);
-  return std::sqrt(sum / static_cast<double>(n - 1));
+  return finite_indicator(std::sqrt(sum / static_cast<double>(n - 1)), "spacing");
 }
 
 double coverage(const PointSet& a, const PointSet& b) {
@@ -196,6 +210,8 @@ double coverage(const PointSet& a, const PointSet& b) {
     throw std::invalid_argument("coverage: sets have " + std::to_string(a.dimension()) + " and " +
                                 std::to_string(b.dimension()) + " objectives");
   }
+  check_finite(a, "coverage: A");
+  check_finite(b, "coverage: B");
   std::size_t covered = 0;
   for (std::size_t k = 0; k < b.size(); ++k) {
     for (std::size_t i = 0; i < a.size(); ++i) {

@@ -1,7 +1,10 @@
 #include "ssmc/pareto/point_set.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "ssmc/pareto/detail/csv.hpp"
 
 namespace ssmc::pareto {
 
@@ -50,6 +53,18 @@ std::vector<std::vector<double>> PointSet::rows() const {
     out.emplace_back(p.begin(), p.end());
   }
   return out;
+}
+
+void check_finite(const PointSet& points, std::string_view what) {
+  const std::vector<double>& v = points.values();
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    if (!std::isfinite(v[k])) {
+      const std::size_t d = points.dimension();
+      throw std::invalid_argument(std::string(what) + ": point " + std::to_string(k / d) +
+                                  ", objective " + std::to_string(k % d) + " is " +
+                                  detail::format_double(v[k]) + "; every objective must be finite");
+    }
+  }
 }
 
 }  // namespace ssmc::pareto

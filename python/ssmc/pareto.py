@@ -10,8 +10,15 @@ import numpy as np
 from ._core import pareto as _p
 
 
-def _minimised(points, maximise):
+def _minimised(points, maximise, what=None):
     points = np.array(points, dtype=np.float64, ndmin=2)
+    if what is not None and points.ndim == 2 and not np.isfinite(points).all():
+        # The C++ functions refuse it too (after the negation below); here the value is named as
+        # the caller wrote it, not negated.
+        i, j = np.argwhere(~np.isfinite(points))[0]
+        value = float(points[i, j])
+        raise ValueError(f"{what}: point {i}, objective {j} is {value!r}; every objective must "
+                         "be finite")
     if maximise is not None:
         sign = np.where(np.asarray(maximise, dtype=bool), -1.0, 1.0)
         if sign.shape != (points.shape[1],):
@@ -21,63 +28,71 @@ def _minimised(points, maximise):
     return points
 
 
+def _pair(what, approximation, reference, maximise):
+    return (_minimised(approximation, maximise, what + ": approximation"),
+            _minimised(reference, maximise, what + ": reference"))
+
+
 def _reference(reference, maximise):
     return _minimised(np.asarray(reference, dtype=np.float64)[None, :], maximise)[0]
 
 
 def hypervolume(points, reference, maximise=None) -> float:
     """Exact hypervolume of `points` bounded by `reference` (which must bound every point)."""
-    return _p.hypervolume(_minimised(points, maximise), _reference(reference, maximise))
+    return _p.hypervolume(_minimised(points, maximise, "hypervolume"),
+                          _reference(reference, maximise))
 
 
 def exclusive_contributions(points, reference, maximise=None) -> np.ndarray:
     """HV(all) - HV(all without point i), for each point i."""
-    return _p.exclusive_contributions(_minimised(points, maximise),
+    return _p.exclusive_contributions(_minimised(points, maximise, "exclusive_contributions"),
                                       _reference(reference, maximise))
 
 
 def non_dominated_indices(points, maximise=None) -> np.ndarray:
     """Ascending indices of the points no other point dominates."""
-    return np.asarray(_p.non_dominated_indices(_minimised(points, maximise)), dtype=np.intp)
+    points = _minimised(points, maximise, "non_dominated_indices")
+    return np.asarray(_p.non_dominated_indices(points), dtype=np.intp)
 
 
 def non_dominated_sort(points, maximise=None) -> list:
     """Fronts F1, F2, ... of a non-dominated sort, each an array of indices."""
     return [np.asarray(f, dtype=np.intp)
-            for f in _p.non_dominated_sort(_minimised(points, maximise))]
+            for f in _p.non_dominated_sort(_minimised(points, maximise, "non_dominated_sort"))]
 
 
 def crowding_distance(points, maximise=None) -> np.ndarray:
-    return _p.crowding_distance(_minimised(points, maximise))
+    return _p.crowding_distance(_minimised(points, maximise, "crowding_distance"))
 
 
 def generational_distance(approximation, reference, maximise=None) -> float:
-    return _p.generational_distance(_minimised(approximation, maximise),
-                                    _minimised(reference, maximise))
+    return _p.generational_distance(
+        *_pair("generational_distance", approximation, reference, maximise))
 
 
 def inverted_generational_distance(approximation, reference, maximise=None) -> float:
-    return _p.inverted_generational_distance(_minimised(approximation, maximise),
-                                             _minimised(reference, maximise))
+    return _p.inverted_generational_distance(
+        *_pair("inverted_generational_distance", approximation, reference, maximise))
 
 
 def inverted_generational_distance_plus(approximation, reference, maximise=None) -> float:
-    return _p.inverted_generational_distance_plus(_minimised(approximation, maximise),
-                                                  _minimised(reference, maximise))
+    return _p.inverted_generational_distance_plus(
+        *_pair("inverted_generational_distance_plus", approximation, reference, maximise))
 
 
 def additive_epsilon(approximation, reference, maximise=None) -> float:
-    return _p.additive_epsilon(_minimised(approximation, maximise),
-                               _minimised(reference, maximise))
+    return _p.additive_epsilon(
+        *_pair("additive_epsilon", approximation, reference, maximise))
 
 
 def spacing(approximation, maximise=None) -> float:
-    return _p.spacing(_minimised(approximation, maximise))
+    return _p.spacing(_minimised(approximation, maximise, "spacing"))
 
 
 def coverage(a, b, maximise=None) -> float:
     """C(a, b): the share of b weakly dominated by some point of a."""
-    return _p.coverage(_minimised(a, maximise), _minimised(b, maximise))
+    return _p.coverage(_minimised(a, maximise, "coverage: A"),
+                       _minimised(b, maximise, "coverage: B"))
 
 
 def front_points(front, feasible_only=True):

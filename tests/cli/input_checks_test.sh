@@ -48,5 +48,10 @@ expect_error "a grid axis given twice" "grid.time.slot_count: the axis is given 
 printf 'name = "tiny"\nseeds = [1]\n[[solver]]\nkind = "policy"\nname = "greedy"\n[solver.grid]\nviolation_probability = [0.1, 0.1]\n' > "$work/solver.toml"
 expect_error "a solver grid value given twice" "solver\[0\].grid.violation_probability: 0.1 is given twice" -- "$ssmc" sweep "$work/solver.toml" --db "$work/solver.db"
 
+# A finite reference far from the points gave a hypervolume of inf, printed with exit 0.
+printf '1 2\n2 1\n' > "$work/points.txt"
+expect_error "hypervolume overflow" "the hypervolume overflows a double" -- "$ssmc" pareto hv "$work/points.txt" --ref 3,1.797e308
+check "a huge but finite hypervolume is still given" test "$("$ssmc" pareto hv "$work/points.txt" --ref 3,1e300)" = "2e+300"
+
 echo "$pass checks passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -7,6 +7,8 @@
 
 #include "random_fronts.hpp"
 #include "ssmc/pareto/dominance.hpp"
+#include "ssmc/pareto/hypervolume.hpp"
+#include "ssmc/pareto/indicators.hpp"
 
 using namespace ssmc::pareto;
 using namespace ssmc::pareto::testing;
@@ -101,4 +103,78 @@ TEST_CASE("Crowding distance: Deb et al. 2002 normalised neighbour gaps", "[pare
   CHECK(std::isinf(d[3]));
   const auto two = crowding_distance(PointSet::from_rows({{0, 1}, {1, 0}}));
   CHECK((std::isinf(two[0]) && std::isinf(two[1])));
+}
+
+// NaN compares false with every number: non_dominated_indices({nan, 1}, {1, 2}) dropped the finite
+// point (and kept it with the rows swapped), generational_distance gave inf and spacing nan, and a
+// finite reference far from the points gave an infinite hypervolume. Every entry point refuses a
+// point that is not finite, naming the point and the objective, and a result that overflows.
+TEST_CASE("Non-finite points are refused by every entry point, naming point and objective",
+          "[pareto][dominance]") {
+  using Catch::Contains;
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const PointSet with_nan = PointSet::from_rows({{1, 2}, {nan, 1}});
+  const PointSet with_inf = PointSet::from_rows({{1, 2}, {2, -inf}});
+  const PointSet finite = PointSet::from_rows({{0, 1}, {1, 0}});
+  const auto nan_at_1_0 = Contains("point 1, objective 0 is nan; every objective must be finite");
+  CHECK_THROWS_WITH(non_dominated_indices(with_nan),
+                    Contains("non_dominated_indices") && nan_at_1_0);
+  CHECK_THROWS_WITH(non_dominated_indices(PointSet::from_rows({{nan, 1}, {1, 2}})),
+                    Contains("point 0, objective 0 is nan"));
+  CHECK_THROWS_WITH(non_dominated_indices(with_inf), Contains("point 1, objective 1 is -inf"));
+  CHECK_THROWS_WITH(non_dominated_indices_2d(with_nan), nan_at_1_0);
+  CHECK_THROWS_WITH(non_dominated_indices(PointSet::from_rows({{1, 2, nan}, {0, 0, 0}})),
+                    Contains("point 0, objective 2 is nan"));
+  CHECK_THROWS_WITH(non_dominated_indices(PointSet::from_rows({{1, 2, 3, inf}})),
+                    Contains("point 0, objective 3 is inf"));
+  CHECK_THROWS_WITH(non_dominated_sort(with_nan), Contains("non_dominated_sort") && nan_at_1_0);
+  CHECK_THROWS_WITH(crowding_distance(with_nan), Contains("crowding_distance") && nan_at_1_0);
+  CHECK_THROWS_WITH(hypervolume(with_nan, std::vector<double>{4, 4}),
+                    Contains("hypervolume") && nan_at_1_0);
+  CHECK_THROWS_WITH(hypervolume(with_inf, std::vector<double>{4, 4}),
+                    Contains("point 1, objective 1 is -inf"));
+  CHECK_THROWS_WITH(exclusive_contributions(with_nan, std::vector<double>{4, 4}), nan_at_1_0);
+  CHECK_THROWS_WITH(generational_distance(with_nan, finite),
+                    Contains("generational_distance: approximation: point 1, objective 0 is nan"));
+  CHECK_THROWS_WITH(inverted_generational_distance(finite, with_nan),
+                    Contains("inverted_generational_distance: reference: point 1"));
+  CHECK_THROWS_WITH(inverted_generational_distance_plus(with_inf, finite), Contains("is -inf"));
+  CHECK_THROWS_WITH(additive_epsilon(finite, with_inf), Contains("additive_epsilon: reference"));
+  CHECK_THROWS_WITH(spacing(with_nan), Contains("spacing") && nan_at_1_0);
+  CHECK_THROWS_WITH(coverage(with_nan, finite), Contains("coverage: A") && nan_at_1_0);
+  CHECK_THROWS_WITH(coverage(finite, with_inf), Contains("coverage: B"));
+}
+
+TEST_CASE("A hypervolume or indicator that overflows a double is refused, not inf",
+          "[pareto][hypervolume]") {
+  using Catch::Contains;
+  const auto overflow = Contains("the hypervolume overflows a double");
+  const PointSet two = PointSet::from_rows({{1, 2}, {2, 1}});
+  CHECK_THROWS_WITH(hypervolume(two, std::vector<double>{3, 1.797e308}), overflow);
+  CHECK_THROWS_WITH(hypervolume(two, std::vector<double>{1.7e308, 1.7e308}), overflow);
+  CHECK_THROWS_WITH(hypervolume(PointSet::from_rows({{-1.7e308}}), std::vector<double>{1.7e308}),
+                    overflow);
+  CHECK_THROWS_WITH(
+      hypervolume(PointSet::from_rows({{1, 1, 1}}), std::vector<double>{1e200, 1e200, 2}),
+      overflow);
+  CHECK_THROWS_WITH(hypervolume(PointSet::from_rows({{1, 1, 1, 1}, {0, 2, 0, 2}}),
+                                std::vector<double>{1e200, 1e200, 3, 3}),
+                    overflow);
+  CHECK_THROWS_WITH(exclusive_contributions(two, std::vector<double>{1.7e308, 1.7e308}), overflow);
+  CHECK_THROWS_WITH(exclusive_contributions(PointSet::from_rows({{1, 1, 1}, {0, 2, 0}}),
+                                            std::vector<double>{1e200, 1e200, 3}),
+                    overflow);
+  // Huge but finite results are still given, unchanged.
+  CHECK(hypervolume(two, std::vector<double>{3, 1e300}) == 2e300);
+  const std::vector<double> c = exclusive_contributions(two, std::vector<double>{3, 1e300});
+  CHECK(c[0] == 1e300);
+  CHECK(c[1] == 1.0);
+  // Points so far apart that the squared distances overflow.
+  const PointSet far = PointSet::from_rows({{1e200, 0}, {-1e200, 0}});
+  const PointSet origin = PointSet::from_rows({{-1e200, 0}});
+  CHECK_THROWS_WITH(generational_distance(far, origin),
+                    Contains("generational_distance: the result overflows a double"));
+  CHECK_THROWS_WITH(spacing(PointSet::from_rows({{1.7e308, 0}, {-1.7e308, 0}, {0, 0}})),
+                    Contains("spacing: the result overflows"));
 }

@@ -59,6 +59,49 @@ class Hypervolume(unittest.TestCase):
             ssmc.read_front(bad)
         self.assertEqual(str(caught.exception), done.stderr.strip().removeprefix("ssmc: error: "))
 
+    def test_non_finite_points_are_refused(self):
+        # NaN compares false with every number: the finite point was dropped (or kept, with the
+        # rows swapped), generational_distance gave inf and spacing nan, without an error.
+        nan, inf = float("nan"), float("inf")
+        p = ssmc.pareto
+        for rows in ([[nan, 1.0], [1.0, 2.0]], [[1.0, 2.0], [nan, 1.0]]):
+            with self.assertRaisesRegex(ValueError, r"non_dominated_indices: point \d, objective 0 "
+                                                    r"is nan; every objective must be finite"):
+                p.non_dominated_indices(rows)
+        finite = [[0.0, 1.0], [1.0, 0.0]]
+        cases = [
+            (lambda: p.generational_distance([[inf, 0.0]], finite),
+             "generational_distance: approximation: point 0, objective 0 is inf"),
+            (lambda: p.spacing([[1.0, 2.0], [nan, 1.0], [0.0, 3.0]]),
+             "spacing: point 1, objective 0 is nan"),
+            (lambda: p.non_dominated_sort([[1.0, -inf]]), "point 0, objective 1 is -inf"),
+            (lambda: p.crowding_distance([[1.0, 2.0], [2.0, nan]]), "objective 1 is nan"),
+            (lambda: p.hypervolume([[1.0, nan]], [3.0, 3.0]), "hypervolume: point 0, objective 1"),
+            (lambda: p.exclusive_contributions([[nan, 1.0]], [3.0, 3.0]), "objective 0 is nan"),
+            (lambda: p.inverted_generational_distance(finite, [[0.0, nan]]),
+             "inverted_generational_distance: reference: point 0, objective 1 is nan"),
+            (lambda: p.inverted_generational_distance_plus(finite, [[0.0, nan]]), "is nan"),
+            (lambda: p.additive_epsilon([[nan, 0.0]], finite), "additive_epsilon: approximation"),
+            (lambda: p.coverage(finite, [[nan, 0.0]]), "coverage: B: point 0"),
+            # named as written, not negated: inf stays inf under maximise
+            (lambda: p.hypervolume([[inf, 1.0]], [0.0, 3.0], maximise=[True, False]),
+             "point 0, objective 0 is inf;"),
+            # the C++ functions refuse it as well, under the binding's name
+            (lambda: ssmc._core.pareto.non_dominated_indices(np.array([[nan, 1.0], [1.0, 2.0]])),
+             "non_dominated_indices: point 0, objective 0 is nan"),
+            # a finite reference far from the points: the hypervolume overflows (it was inf)
+            (lambda: p.hypervolume([[1.0, 2.0], [2.0, 1.0]], [3.0, 1.797e308]),
+             "the hypervolume overflows a double"),
+        ]
+        for call, message in cases:
+            with self.subTest(message=message):
+                with self.assertRaisesRegex(ValueError, message):
+                    call()
+        # finite input keeps its results
+        self.assertEqual(p.hypervolume([[1.0, 2.0], [2.0, 1.0]], [3.0, 1e300]), 2e300)
+        np.testing.assert_array_equal(p.non_dominated_indices([[1.0, 2.0], [2.0, 1.0]]), [0, 1])
+
+
 
 class Fronts(unittest.TestCase):
     def test_solve_rows_equal_ssmc_solve(self):

@@ -17,6 +17,10 @@ bool dominates(std::span<const double> a, std::span<const double> b,
 // a is no worse than b in every objective (minimised).
 bool weakly_dominates(std::span<const double> a, std::span<const double> b) noexcept;
 
+// The sorts, filters and crowding distance throw std::invalid_argument for a point that is not
+// finite (check_finite): NaN is neither better nor worse than anything, so the result would depend
+// on the order of the points.
+
 // Indices (ascending) of the points no other point dominates; equal points are all kept.
 // O(n log n) for 2 and 3 objectives, otherwise sort-then-scan (O(n^2 m) worst case).
 std::vector<std::size_t> non_dominated_indices(const PointSet& points);

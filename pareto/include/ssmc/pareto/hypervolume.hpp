@@ -16,7 +16,8 @@
 namespace ssmc::pareto {
 
 // Dispatches on points.dimension(). Throws when reference.size() differs from the dimension, the
-// reference is not finite, or a point is not bounded by it (or is NaN).
+// reference or a point is not finite (check_finite), a point is not bounded by the reference, or
+// the hypervolume overflows a double (a finite reference far from the points: inf is no answer).
 double hypervolume(const PointSet& points, std::span<const double> reference);
 
 double hypervolume_2d(const PointSet& points, std::span<const double> reference);
@@ -26,11 +27,12 @@ double hypervolume_wfg(const PointSet& points, std::span<const double> reference
 
 // The exclusive contribution of each point: HV(all) - HV(all without it). A point weakly dominated
 // by another (including a duplicate) contributes 0. O(n log n) for 2 objectives; otherwise one
-// limit-set hypervolume per point (WFG's exclhv).
+// limit-set hypervolume per point (WFG's exclhv). Throws as hypervolume() does, overflow included.
 std::vector<double> exclusive_contributions(const PointSet& points,
                                             std::span<const double> reference);
 
-// Throws std::invalid_argument unless `reference` bounds every point (see above).
+// Throws std::invalid_argument unless `reference` and every point are finite and `reference`
+// bounds every point (see above).
 void check_reference(const PointSet& points, std::span<const double> reference);
 
 }  // namespace ssmc::pareto

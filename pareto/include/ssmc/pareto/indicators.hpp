@@ -1,8 +1,9 @@
 #pragma once
 // Quality indicators other than the hypervolume, all on minimised PointSets. `approximation` is the
 // front being judged, `reference` the reference front (e.g. the true front or the non-dominated
-// union of all compared fronts). Each throws std::invalid_argument on empty sets or mismatched
-// dimensions.
+// union of all compared fronts). Each throws std::invalid_argument on empty sets, mismatched
+// dimensions, a point that is not finite (check_finite: the message names the set, the point and
+// the objective), or a result that overflows a double (points far apart: normalise them).
 #include "ssmc/pareto/point_set.hpp"
 
 namespace ssmc::pareto {

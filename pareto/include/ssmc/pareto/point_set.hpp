@@ -4,6 +4,7 @@
 // directions are converted once by minimisation_points() so no algorithm juggles signs.
 #include <cstddef>
 #include <span>
+#include <string_view>
 #include <vector>
 
 namespace ssmc::pareto {
@@ -42,5 +43,12 @@ class PointSet {
   std::size_t dimension_ = 0;
   std::vector<double> values_;
 };
+
+// Every algorithm of this module takes finite objectives only: a NaN compares false with every
+// number, so dominance, sorting and distances would give order-dependent or NaN results, and an
+// infinity makes hypervolumes and distances infinite. Throws std::invalid_argument naming `what`
+// (the function and set), the first non-finite point's index and objective, and the value:
+// "what: point 0, objective 1 is nan; every objective must be finite".
+void check_finite(const PointSet& points, std::string_view what);
 
 }  // namespace ssmc::pareto
