@@ -53,5 +53,14 @@ printf '1 2\n2 1\n' > "$work/points.txt"
 expect_error "hypervolume overflow" "the hypervolume overflows a double" -- "$ssmc" pareto hv "$work/points.txt" --ref 3,1.797e308
 check "a huge but finite hypervolume is still given" test "$("$ssmc" pareto hv "$work/points.txt" --ref 3,1e300)" = "2e+300"
 
+# Grid keys are set by key, typed, never spliced into TOML text: this key once set slot_count = 3
+# and commented the value out; a non-finite grid value is named as not finite.
+printf 'name = "tiny"\nseeds = [1]\n[grid]\n"time.slot_count = 3\\n#" = [1]\n[[solver]]\nkind = "policy"\nname = "hover"\n' > "$work/splice.toml"
+expect_error "a grid key with TOML in it" '"time.slot_count = 3\\n#": unknown key; known keys of \[time\]' -- "$ssmc" sweep "$work/splice.toml" --db "$work/splice.db"
+for value in nan inf -inf; do
+  printf 'name = "tiny"\nseeds = [1]\n[grid]\nradio.noise_dbm = [%s]\n[[solver]]\nkind = "policy"\nname = "hover"\n' "$value" > "$work/nonfinite.toml"
+  expect_error "a grid value $value" "(grid radio.noise_dbm = $value): radio.noise_dbm = $value: must be a finite number" -- "$ssmc" sweep "$work/nonfinite.toml" --db "$work/nonfinite.db"
+done
+
 echo "$pass checks passed, $failures failed"
 [ "$failures" -eq 0 ]
