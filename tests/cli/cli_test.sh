@@ -5,21 +5,7 @@ set -u
 ssmc="$1"
 work=$(mktemp -d)
 trap 'umount "$work/mnt" 2> /dev/null; rm -rf "$work"' EXIT
-failures=0
-pass=0
-check() {  # check NAME CONDITION...
-  local name="$1"; shift
-  if "$@"; then pass=$((pass + 1)); else echo "FAILED: $name"; failures=$((failures + 1)); fi
-}
-expect_error() {  # expect_error NAME PATTERN -- COMMAND...
-  local name="$1" pattern="$2"; shift 3
-  local out rc
-  out=$("$@" 2>&1 >/dev/null); rc=$?
-  if [ "$rc" -ne 2 ]; then echo "FAILED: $name: exit code $rc, expected 2 ($out)"; failures=$((failures + 1)); return; fi
-  if [ "$(printf '%s\n' "$out" | wc -l)" -ne 1 ]; then echo "FAILED: $name: more than one line: $out"; failures=$((failures + 1)); return; fi
-  if ! printf '%s' "$out" | grep -q -- "$pattern"; then echo "FAILED: $name: '$out' lacks '$pattern'"; failures=$((failures + 1)); return; fi
-  pass=$((pass + 1))
-}
+source "$(dirname "$0")/checks.sh"
 
 "$ssmc" scenario defaults > "$work/default.toml"; check "defaults exit 0" test $? -eq 0
 check "defaults are commented" grep -q '# ' "$work/default.toml"

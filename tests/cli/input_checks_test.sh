@@ -5,21 +5,9 @@ set -u
 ssmc="$1"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-failures=0
-pass=0
-check() {  # check NAME CONDITION...
-  local name="$1"; shift
-  if "$@"; then pass=$((pass + 1)); else echo "FAILED: $name"; failures=$((failures + 1)); fi
-}
-expect_error() {  # expect_error NAME PATTERN -- COMMAND...
-  local name="$1" pattern="$2"; shift 3
-  local out rc
-  out=$(timeout 20 "$@" 2>&1 >/dev/null); rc=$?
-  if [ "$rc" -ne 2 ]; then echo "FAILED: $name: exit code $rc, expected 2 ($out)"; failures=$((failures + 1)); return; fi
-  if [ "$(printf '%s\n' "$out" | wc -l)" -ne 1 ]; then echo "FAILED: $name: more than one line: $out"; failures=$((failures + 1)); return; fi
-  if ! printf '%s' "$out" | grep -q -- "$pattern"; then echo "FAILED: $name: '$out' lacks '$pattern'"; failures=$((failures + 1)); return; fi
-  pass=$((pass + 1))
-}
+source "$(dirname "$0")/checks.sh"
+# /dev/zero and pipes once hung the reader: no check may wait longer.
+expect_error_timeout_s=20
 
 # A path that is no readable regular file was read as an empty scenario (the defaults: "ok"), and
 # /dev/zero for 1 GiB before it was refused.
