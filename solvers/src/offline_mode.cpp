@@ -63,8 +63,8 @@ PlayedSolution play_solution(const Scenario& scenario, const std::string& key, s
   PlayedSolution out;
   out.episode = replay_decision(scenario, seed, point.decision, solver);
   const EpisodeResult* one = &out.episode;
-  out.row = played_front_point<pareto::FrontPoint>({one, 1}, scenario, key, solver, seed,
-                                                   point.weight);
+  out.row =
+      played_front_point<pareto::FrontPoint>({one, 1}, scenario, key, solver, seed, point.weight);
   out.row.extras.insert(out.row.extras.end(),
                         {{"mode", std::string(to_string(mode))},
                          {"label", point.label},

@@ -59,7 +59,8 @@ TEST_CASE("set_scenario_field refuses a key that names no field, naming it", "[s
   // The arrays of tables are set in the scenario file, not by a key.
   CHECK_THAT(error_of("alice.start_x_m", 1.0), Catch::Contains("alice.start_x_m: unknown section"));
   CHECK_THAT(error_of("slot_count", 3), Catch::Contains("slot_count: not a field of the scenario"));
-  CHECK_THAT(error_of("time.slot_count.x", 3), Catch::Contains("unknown key; known keys of [time]"));
+  CHECK_THAT(error_of("time.slot_count.x", 3),
+             Catch::Contains("unknown key; known keys of [time]"));
   CHECK_THAT(error_of("name", 3), Catch::Contains("name: expected a string"));
 }
 

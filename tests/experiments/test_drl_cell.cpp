@@ -13,8 +13,8 @@
 #include "ssmc/drl/agent_config.hpp"
 #include "ssmc/experiments/cell.hpp"
 #include "ssmc/experiments/detail/drl_cell_options.hpp"
-#include "ssmc/experiments/sqlite.hpp"
 #include "ssmc/experiments/result_store.hpp"
+#include "ssmc/experiments/sqlite.hpp"
 
 #include <sqlite3.h>
 #include "ssmc/experiments/sweep.hpp"

@@ -50,7 +50,7 @@ class SeaState {
   std::array<double, 2> current_ned() const { return current_ned_; }
   // Toward which the wind blows (and the waves run), from north (rad).
   double wind_direction() const { return wind_direction_; }
-  double wind_speed(double t) const;                         // mean + gust (m/s)
+  double wind_speed(double t) const;                                 // mean + gust (m/s)
   double wave_elevation(double t, double north, double east) const;  // zeta, up positive (m)
   const std::vector<WaveComponent>& wave_components() const { return waves_; }
   double duration() const { return duration_; }

@@ -16,8 +16,8 @@
 #include <string_view>
 #include <vector>
 
-#include "ssmc/pareto/front.hpp"
 #include "ssmc/episode.hpp"
+#include "ssmc/pareto/front.hpp"
 #include "ssmc/problem/ssmcmop.hpp"
 #include "ssmc/scenario.hpp"
 #include "ssmc/solvers/result.hpp"
@@ -51,8 +51,7 @@ struct PlayedSolution {
 };
 // `key` is scenario_key(scenario) (played_point.hpp).
 PlayedSolution play_solution(const Scenario& scenario, const std::string& key, std::uint64_t seed,
-                             const SolvedPoint& point, const std::string& solver,
-                             OfflineMode mode);
+                             const SolvedPoint& point, const std::string& solver, OfflineMode mode);
 
 // Every returned point of `result`, played: the SSMC front of an offline run.
 pareto::Front offline_front(const SolverResult& result, const Scenario& scenario,
