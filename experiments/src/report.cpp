@@ -89,7 +89,7 @@ Stats stats_of(const std::vector<double>& values) {
   s.n = summary.count;
   s.mean = summary.mean;
   s.std = summary.std;
-  s.ci = confidence_half_width_95(summary.std, summary.count);
+  s.ci = pareto::confidence_half_width_95(summary.std, summary.count);
   s.median = summary.median;
   s.q1 = summary.q1;
   s.q3 = summary.q3;
@@ -491,11 +491,6 @@ class ExperimentReport {
 };
 
 }  // namespace
-
-// The report's name for the one interval of the pareto statistics.
-double confidence_half_width_95(double std, std::size_t n) {
-  return pareto::confidence_half_width_95(std, n);
-}
 
 void write_report(const fs::path& database, const fs::path& out_dir, const ReportOptions& options) {
   ResultStore store = ResultStore::open_existing(database);

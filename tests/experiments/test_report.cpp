@@ -6,11 +6,13 @@
 #include "ssmc/experiments/report.hpp"
 #include "ssmc/experiments/sweep.hpp"
 #include "ssmc/pareto/front.hpp"
+#include "ssmc/pareto/statistics.hpp"
 
 using namespace ssmc::experiments;
 using namespace ssmc::experiments::testing;
 
 TEST_CASE("95 % confidence half-width uses Student's t", "[report]") {
+  using ssmc::pareto::confidence_half_width_95;  // the report's intervals (summary.csv)
   // t_{0.975, 9} = 2.262157 (any t table), so 2.262157 / sqrt(10) for std 1.
   CHECK(confidence_half_width_95(1.0, 10) == Approx(2.262157 / std::sqrt(10.0)).epsilon(1e-6));
   // t_{0.975, 1} = 12.7062.

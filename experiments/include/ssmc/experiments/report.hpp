@@ -21,7 +21,4 @@ struct ReportOptions {
 void write_report(const std::filesystem::path& database, const std::filesystem::path& out_dir,
                   const ReportOptions& options = {});
 
-// Half-width of the two-sided 95 % Student-t confidence interval of the mean (NaN for n < 2).
-double confidence_half_width_95(double std, std::size_t n);
-
 }  // namespace ssmc::experiments
